@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.18)
+project(talus VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Trilinos (any build: OpenMP, Serial, CUDA). Kokkos::kokkos carries the backend's flags.
+find_package(Trilinos REQUIRED COMPONENTS Teuchos Kokkos KokkosKernels Tpetra Belos Ifpack2 Amesos2)
+find_package(Kokkos REQUIRED)
+find_package(MPI REQUIRED COMPONENTS C CXX)
+set(HDF5_PREFER_PARALLEL ON)
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT HDF5_IS_PARALLEL)
+  message(WARNING "talus: HDF5 found is not parallel (${HDF5_C_LIBRARIES})")
+endif()
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+find_library(GMSH_LIBRARY NAMES gmsh REQUIRED)
+find_package(GTest REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+message(STATUS "talus: Trilinos ${Trilinos_VERSION} from ${Trilinos_DIR}")
+
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE TALUS_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT TALUS_GIT_HASH)
+  set(TALUS_GIT_HASH unknown)
+endif()
+configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/talus_version.hpp @ONLY)
+
+set(TALUS_WARNINGS -Wall -Wextra)
+
+file(GLOB TALUS_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp src/io/*.cpp src/fluid/*.cpp)
+list(REMOVE_ITEM TALUS_CORE_SOURCES ${CMAKE_SOURCE_DIR}/src/main.cpp)
+add_library(talus_core STATIC ${TALUS_CORE_SOURCES})
+target_include_directories(talus_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}
+                           ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(talus_core SYSTEM PUBLIC ${Trilinos_INCLUDE_DIRS} ${Trilinos_TPL_INCLUDE_DIRS}
+                           ${HDF5_C_INCLUDE_DIRS} ${GMSH_INCLUDE_DIR})
+target_link_libraries(talus_core PUBLIC ${Trilinos_LIBRARIES} ${Trilinos_TPL_LIBRARIES} Kokkos::kokkos
+                      MPI::MPI_CXX ${HDF5_C_LIBRARIES} ${GMSH_LIBRARY})
+target_compile_options(talus_core PRIVATE ${TALUS_WARNINGS})
+target_compile_definitions(talus_core PUBLIC TALUS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(talus src/main.cpp)
+target_link_libraries(talus PRIVATE talus_core)
+target_compile_options(talus PRIVATE ${TALUS_WARNINGS})
+install(TARGETS talus)
+install(FILES tools/talus_plot.py DESTINATION share/talus)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(perf)

@@ -1,0 +1,23 @@
+# The same block with mu_w = 0.6 > tan 30: it sticks (drift < 1e-9 m over 1 s).
+# The same block with mu_w = 0.6 > tan 30: it sticks (drift < 1e-9 m over 1 s).
+talus:
+  physics:
+    friction_wall: 0.6
+  scene:
+    kind: bodies
+    bodies:
+      block:
+        position: [0.005, 0.0086602540378]
+        disks: 3
+        radius: 0.01
+        angle: -30.0
+    walls:
+      incline:
+        a: [-0.866025403784, 0.5]
+        b: [8.66025403784, -5.0]
+  nscd:
+    dt: 1.0e-3
+    tol: 1.0e-12
+  run:
+    end_time: 1.0
+    snapshot_every: 0.0

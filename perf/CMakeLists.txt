@@ -1,0 +1,7 @@
+# Benchmarks: programs that print figures (not tests). See perf/README.md.
+add_executable(bench_grains bench_grains.cpp)
+target_link_libraries(bench_grains PRIVATE talus_core)
+target_compile_options(bench_grains PRIVATE -Wall -Wextra)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fluid/CMakeLists.txt)
+  add_subdirectory(fluid)
+endif()

@@ -1,0 +1,470 @@
+// Deck reading and validation against the schema.
+#include "deck.hpp"
+
+#include <Teuchos_YamlParameterListHelpers.hpp>
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+namespace talus {
+namespace {
+
+std::vector<std::string> split(const std::string& path) {
+  std::vector<std::string> out;
+  std::stringstream ss(path);
+  std::string part;
+  while (std::getline(ss, part, '/'))
+    if (!part.empty()) out.push_back(part);
+  return out;
+}
+
+std::string join(const std::vector<std::string>& parts, size_t n) {
+  std::string s;
+  for (size_t i = 0; i < n && i < parts.size(); ++i) s += (i ? "/" : "") + parts[i];
+  return s;
+}
+
+bool matches(const std::string& pattern, const std::string& path) {
+  auto p = split(pattern), q = split(path);
+  if (p.size() != q.size()) return false;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (p[i] != "*" && p[i] != q[i]) return false;
+  return true;
+}
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+const char* type_name(KeyType t) {
+  switch (t) {
+    case KeyType::Bool: return "a boolean (true/false)";
+    case KeyType::Int: return "an integer";
+    case KeyType::Double: return "a number";
+    case KeyType::String: return "a string";
+    case KeyType::Array: return "a list of numbers [a, b, ...]";
+    case KeyType::List: return "a section (a map of keys)";
+    case KeyType::Free: return "a section";
+  }
+  return "?";
+}
+
+class Validator {
+ public:
+  Validator(const Schema& s, std::string file) : s_(s), file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    throw DeckError("deck " + file_ + ": key '" + path + "': " + what);
+  }
+
+  std::string suggest(const std::string& parent, const std::string& key) const {
+    std::string best;
+    size_t best_d = 1000;
+    for (const auto& c : s_.children(parent)) {
+      if (c == "*") continue;
+      size_t d = edit_distance(key, c);
+      if (d < best_d) best_d = d, best = c;
+    }
+    if (best.empty()) return "";
+    return "; did you mean '" + (parent.empty() ? best : parent + "/" + best) + "'?";
+  }
+
+  // Checks every entry of `pl` (at `path`) against the schema, converting ints to
+  // doubles where a number is expected.
+  void check(Teuchos::ParameterList& pl, const std::string& path) const {
+    std::vector<std::string> names;
+    for (auto it = pl.begin(); it != pl.end(); ++it) names.push_back(pl.name(it));
+    for (const auto& key : names) {
+      std::string full = path.empty() ? key : path + "/" + key;
+      const KeySpec* spec = s_.find(full);
+      if (!spec) fail(full, "unknown key" + suggest(path, key));
+      auto& entry = pl.getEntry(key);
+      if (spec->type == KeyType::Free) {
+        if (!entry.isList()) fail(full, std::string("expected ") + type_name(spec->type));
+        continue;
+      }
+      if (spec->type == KeyType::List) {
+        if (!entry.isList()) fail(full, std::string("expected ") + type_name(spec->type));
+        check(pl.sublist(key), full);
+        continue;
+      }
+      if (entry.isList()) fail(full, std::string("expected ") + type_name(spec->type) + ", got a section");
+      check_scalar(pl, key, full, *spec);
+    }
+  }
+
+  void check_scalar(Teuchos::ParameterList& pl, const std::string& key, const std::string& full,
+                    const KeySpec& spec) const {
+    const auto& entry = pl.getEntry(key);
+    std::string expect = std::string("expected ") + type_name(spec.type);
+    switch (spec.type) {
+      case KeyType::Bool:
+        if (!entry.isType<bool>()) fail(full, expect);
+        return;
+      case KeyType::String: {
+        if (!entry.isType<std::string>()) fail(full, expect);
+        auto v = pl.get<std::string>(key);
+        if (!spec.choices.empty() &&
+            std::find(spec.choices.begin(), spec.choices.end(), v) == spec.choices.end()) {
+          std::string list;
+          for (const auto& c : spec.choices) list += (list.empty() ? "" : ", ") + c;
+          fail(full, "'" + v + "' is not one of: " + list);
+        }
+        return;
+      }
+      case KeyType::Int: {
+        if (!entry.isType<int>()) fail(full, expect);
+        range(full, pl.get<int>(key), spec);
+        return;
+      }
+      case KeyType::Double: {
+        double v;
+        if (entry.isType<int>()) v = pl.get<int>(key);
+        else if (entry.isType<double>()) v = pl.get<double>(key);
+        else if (entry.isType<std::string>()) {
+          // Teuchos reads .inf / nan as text; name them plainly.
+          fail(full, expect + " (finite), got '" + pl.get<std::string>(key) + "'");
+        } else fail(full, expect);
+        range(full, v, spec);
+        pl.set(key, v);
+        return;
+      }
+      case KeyType::Array: {
+        Teuchos::Array<double> a;
+        if (entry.isType<Teuchos::Array<double>>()) a = pl.get<Teuchos::Array<double>>(key);
+        else if (entry.isType<Teuchos::Array<int>>()) {
+          for (int x : pl.get<Teuchos::Array<int>>(key)) a.push_back(x);
+        } else if (entry.isType<int>() || entry.isType<double>()) {
+          a.push_back(entry.isType<int>() ? pl.get<int>(key) : pl.get<double>(key));
+        } else fail(full, expect);
+        if (spec.length >= 0 && int(a.size()) != spec.length)
+          fail(full, "expected " + std::to_string(spec.length) + " numbers, got " +
+                         std::to_string(a.size()));
+        for (double x : a) range(full, x, spec);
+        pl.set(key, a);
+        return;
+      }
+      default: return;
+    }
+  }
+
+  void range(const std::string& full, double v, const KeySpec& spec) const {
+    if (!std::isfinite(v)) fail(full, "expected a finite number");
+    if (v < spec.lo || v > spec.hi) {
+      std::ostringstream os;
+      os << "value " << v << " is out of range [" << spec.lo << ", " << spec.hi << "]";
+      fail(full, os.str());
+    }
+  }
+
+  // Fills defaults below `pl` at `path` (and into named items), checks required keys.
+  void fill(Teuchos::ParameterList& pl, const std::string& path) const {
+    for (const auto& c : s_.children(path)) {
+      std::string full = path.empty() ? c : path + "/" + c;
+      if (c == "*") {
+        for (auto it = pl.begin(); it != pl.end(); ++it)
+          if (pl.entry(it).isList()) fill(pl.sublist(pl.name(it)), full);
+        continue;
+      }
+      const KeySpec* spec = s_.find(full);
+      if (spec->type == KeyType::List || spec->type == KeyType::Free) {
+        if (!pl.isSublist(c) && spec->optional) continue;
+        if (spec->type == KeyType::List) fill(pl.sublist(c), full);
+        else pl.sublist(c);
+        continue;
+      }
+      if (pl.isParameter(c)) continue;
+      if (spec->def == "!") fail(full, "is required (" + spec->doc + ")");
+      set_from_text(pl, c, full, *spec, spec->def);
+    }
+  }
+
+  void set_from_text(Teuchos::ParameterList& pl, const std::string& key, const std::string& full,
+                     const KeySpec& spec, const std::string& text) const {
+    try {
+      switch (spec.type) {
+        case KeyType::Bool:
+          if (text != "true" && text != "false") fail(full, "expected true or false, got '" + text + "'");
+          pl.set(key, text == "true");
+          break;
+        case KeyType::Int: {
+          size_t pos;
+          int v = std::stoi(text, &pos);
+          if (pos != text.size()) fail(full, "expected an integer, got '" + text + "'");
+          pl.set(key, v);
+          break;
+        }
+        case KeyType::Double: {
+          size_t pos;
+          double v = std::stod(text, &pos);
+          if (pos != text.size()) fail(full, "expected a number, got '" + text + "'");
+          pl.set(key, v);
+          break;
+        }
+        case KeyType::String: pl.set(key, text); break;
+        case KeyType::Array: {
+          Teuchos::Array<double> a;
+          std::string t = text;
+          t.erase(std::remove_if(t.begin(), t.end(), [](char ch) { return ch == '[' || ch == ']' || ch == ' '; }),
+                  t.end());
+          for (const auto& part : split_commas(t)) a.push_back(std::stod(part));
+          pl.set(key, a);
+          break;
+        }
+        default: fail(full, "cannot set a section from the command line");
+      }
+    } catch (const std::invalid_argument&) {
+      fail(full, std::string("expected ") + type_name(spec.type) + ", got '" + text + "'");
+    } catch (const std::out_of_range&) {
+      fail(full, "value '" + text + "' is out of range");
+    }
+  }
+
+  static std::vector<std::string> split_commas(const std::string& t) {
+    std::vector<std::string> out;
+    std::stringstream ss(t);
+    std::string part;
+    while (std::getline(ss, part, ',')) if (!part.empty()) out.push_back(part);
+    return out;
+  }
+
+  void apply_override(Teuchos::ParameterList& root, const std::string& ov) const {
+    auto eq = ov.find('=');
+    if (eq == std::string::npos) throw DeckError("--set '" + ov + "': expected key/path=value");
+    std::string path = ov.substr(0, eq), value = ov.substr(eq + 1);
+    auto parts = split(path);
+    if (parts.empty()) throw DeckError("--set '" + ov + "': empty key");
+    const KeySpec* spec = s_.find(path);
+    if (!spec) {
+      Validator v(s_, "--set");
+      v.fail(path, "unknown key" + suggest(join(parts, parts.size() - 1), parts.back()));
+    }
+    Teuchos::ParameterList* pl = &root;
+    for (size_t i = 0; i + 1 < parts.size(); ++i) pl = &pl->sublist(parts[i]);
+    Validator v(s_, file_ + " (--set)");
+    v.set_from_text(*pl, parts.back(), path, *spec, value);
+  }
+
+ private:
+  const Schema& s_;
+  std::string file_;
+};
+
+Deck finish(Teuchos::RCP<Teuchos::ParameterList> top, const std::string& file,
+            const std::vector<std::string>& overrides) {
+  if (top->name() != "talus")
+    throw DeckError("deck " + file + ": the top-level key must be 'talus:' (found '" + top->name() + "')");
+  Validator v(schema(), file);
+  v.check(*top, "");
+  for (const auto& ov : overrides) v.apply_override(*top, ov);
+  v.check(*top, "");
+  v.fill(*top, "");
+  Deck d;
+  d.file = file;
+  auto slash = file.find_last_of('/');
+  std::string base = slash == std::string::npos ? file : file.substr(slash + 1);
+  d.name = base.substr(0, base.find_last_of('.'));
+  d.root = top;
+  return d;
+}
+
+}  // namespace
+
+KeySpec& Schema::add(KeySpec k) {
+  keys_.push_back(std::move(k));
+  return keys_.back();
+}
+KeySpec& Schema::num(const std::string& p, double def, const std::string& doc, double lo, double hi) {
+  std::ostringstream os;
+  os.precision(17);
+  os << def;
+  return add({p, KeyType::Double, os.str(), doc, lo, hi, {}, -1, false});
+}
+KeySpec& Schema::integer(const std::string& p, int def, const std::string& doc, int lo, int hi) {
+  return add({p, KeyType::Int, std::to_string(def), doc, double(lo), double(hi), {}, -1, false});
+}
+KeySpec& Schema::flag(const std::string& p, bool def, const std::string& doc) {
+  return add({p, KeyType::Bool, def ? "true" : "false", doc});
+}
+KeySpec& Schema::text(const std::string& p, const std::string& def, const std::string& doc,
+                      std::vector<std::string> choices) {
+  return add({p, KeyType::String, def, doc, -HUGE_VAL, HUGE_VAL, std::move(choices)});
+}
+KeySpec& Schema::array(const std::string& p, const std::string& def, const std::string& doc, int length) {
+  return add({p, KeyType::Array, def, doc, -HUGE_VAL, HUGE_VAL, {}, length});
+}
+KeySpec& Schema::section(const std::string& p, const std::string& doc, bool optional) {
+  return add({p, KeyType::List, "", doc, -HUGE_VAL, HUGE_VAL, {}, -1, optional});
+}
+KeySpec& Schema::free(const std::string& p, const std::string& doc) {
+  return add({p, KeyType::Free, "", doc, -HUGE_VAL, HUGE_VAL, {}, -1, true});
+}
+
+const KeySpec* Schema::find(const std::string& path) const {
+  for (const auto& k : keys_)
+    if (k.path == path) return &k;
+  for (const auto& k : keys_)
+    if (matches(k.path, path)) return &k;
+  return nullptr;
+}
+
+std::vector<std::string> Schema::children(const std::string& parent) const {
+  std::vector<std::string> out;
+  size_t depth = split(parent).size();
+  for (const auto& k : keys_) {
+    auto parts = split(k.path);
+    if (parts.size() != depth + 1) continue;
+    if (depth > 0 && !matches(join(parts, depth), parent) && join(parts, depth) != parent) continue;
+    if (std::find(out.begin(), out.end(), parts.back()) == out.end()) out.push_back(parts.back());
+  }
+  return out;
+}
+
+const Schema& schema() {
+  static Schema s = [] {
+    Schema t;
+    register_run_schema(t);
+    register_grain_schema(t);
+    register_fluid_schema(t);
+    return t;
+  }();
+  return s;
+}
+
+Deck load_deck(const std::string& file, const std::vector<std::string>& overrides) {
+  std::ifstream in(file);
+  if (!in) throw DeckError("deck " + file + ": cannot open the file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return load_deck_text(ss.str(), file, overrides);
+}
+
+Deck load_deck_text(const std::string& yaml, const std::string& label,
+                    const std::vector<std::string>& overrides) {
+  Teuchos::RCP<Teuchos::ParameterList> top;
+  try {
+    top = Teuchos::getParametersFromYamlString(yaml);
+  } catch (const std::exception& e) {
+    std::string msg = e.what();
+    if (msg.size() > 400) msg = msg.substr(0, 400) + " ...";
+    throw DeckError("deck " + label + ": not a valid YAML deck: " + msg);
+  }
+  return finish(top, label, overrides);
+}
+
+namespace {
+const Teuchos::ParameterList& walk(const Teuchos::ParameterList& root, const std::vector<std::string>& parts,
+                                   size_t n) {
+  const Teuchos::ParameterList* pl = &root;
+  for (size_t i = 0; i < n; ++i) pl = &pl->sublist(parts[i]);
+  return *pl;
+}
+}  // namespace
+
+bool Deck::has(const std::string& path) const {
+  auto p = split(path);
+  const Teuchos::ParameterList* pl = root.get();
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (!pl->isParameter(p[i])) return false;
+    if (i + 1 < p.size()) {
+      if (!pl->isSublist(p[i])) return false;
+      pl = &pl->sublist(p[i]);
+    }
+  }
+  return true;
+}
+double Deck::num(const std::string& path) const {
+  auto p = split(path);
+  return walk(*root, p, p.size() - 1).get<double>(p.back());
+}
+int Deck::integer(const std::string& path) const {
+  auto p = split(path);
+  return walk(*root, p, p.size() - 1).get<int>(p.back());
+}
+bool Deck::flag(const std::string& path) const {
+  auto p = split(path);
+  return walk(*root, p, p.size() - 1).get<bool>(p.back());
+}
+std::string Deck::text(const std::string& path) const {
+  auto p = split(path);
+  return walk(*root, p, p.size() - 1).get<std::string>(p.back());
+}
+std::vector<double> Deck::array(const std::string& path) const {
+  auto p = split(path);
+  auto a = walk(*root, p, p.size() - 1).get<Teuchos::Array<double>>(p.back());
+  return std::vector<double>(a.begin(), a.end());
+}
+const Teuchos::ParameterList& Deck::list(const std::string& path) const {
+  auto p = split(path);
+  return walk(*root, p, p.size());
+}
+std::vector<std::string> Deck::names(const std::string& path) const {
+  std::vector<std::string> out;
+  if (!has(path)) return out;
+  const auto& pl = list(path);
+  for (auto it = pl.begin(); it != pl.end(); ++it)
+    if (pl.entry(it).isList()) out.push_back(pl.name(it));
+  return out;
+}
+
+std::string deck_to_yaml(const Deck& d) {
+  std::ostringstream os;
+  Teuchos::writeParameterListToYamlOStream(*d.root, os);
+  return os.str();
+}
+
+std::string schema_to_yaml() {
+  const Schema& s = schema();
+  std::ostringstream os;
+  os << "# talus deck schema: every key with its default and one line of documentation.\n"
+        "# Optional sections are shown commented out; uncomment to use them.\n"
+        "talus:\n";
+  // Emit keys depth-first in declaration order.
+  std::function<void(const std::string&, int, bool)> emit = [&](const std::string& parent, int depth,
+                                                                  bool commented) {
+    for (const auto& c : s.children(parent)) {
+      std::string full = parent.empty() ? c : parent + "/" + c;
+      const KeySpec* k = s.find(full);
+      bool com = commented || k->optional || c == "*";
+      std::string ind(2 * (depth + 1), ' ');
+      std::string pre = com ? "#" + ind.substr(1) : ind;
+      std::string name = c == "*" ? "<name>" : c;
+      if (k->type == KeyType::List || k->type == KeyType::Free) {
+        os << pre << name << ":    # " << k->doc << "\n";
+        if (k->type == KeyType::List) emit(full, depth + 1, com);
+        continue;
+      }
+      std::string val = k->def;
+      if (k->type == KeyType::String) val = "'" + val + "'";
+      if (k->def == "!") val = "<required>";
+      std::string extra;
+      if (!k->choices.empty()) {
+        for (const auto& ch : k->choices) extra += (extra.empty() ? " [" : "|") + ch;
+        extra += "]";
+      }
+      if (std::isfinite(k->lo) || std::isfinite(k->hi)) {
+        std::ostringstream r;
+        r << " range [" << k->lo << ", " << k->hi << "]";
+        extra += r.str();
+      }
+      os << pre << name << ": " << val << "    # " << k->doc << extra << "\n";
+    }
+  };
+  emit("", 0, false);
+  return os.str();
+}
+
+}  // namespace talus

@@ -1,0 +1,252 @@
+// The grain engine: building the state from specs and the Moreau-Jean step.
+#include "engine.hpp"
+
+#include "io/fclib.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace talus {
+
+Engine::Engine(const EngineSettings& s) : settings(s) {
+  nscd_.solver = s.solver;
+  nscd_.tol = s.tol;
+  nscd_.max_iterations = s.max_iterations;
+  nscd_.relaxation = s.relaxation;
+}
+
+void Engine::build(const std::vector<BodySpec>& specs, const std::vector<SegmentSpec>& segs) {
+  const int nb = int(specs.size());
+  int nd = 0;
+  for (const auto& b : specs) nd += int(b.radii.size());
+  bodies.n = nb;
+  bodies.q = vec3_v("Bodies::q", nb);
+  bodies.v = vec3_v("Bodies::v", nb);
+  bodies.v_free = vec3_v("Bodies::v_free", nb);
+  bodies.inv_mass = real_v("Bodies::inv_mass", nb);
+  bodies.inv_inertia = real_v("Bodies::inv_inertia", nb);
+  bodies.mass = real_v("Bodies::mass", nb);
+  bodies.inertia = real_v("Bodies::inertia", nb);
+  bodies.reach = real_v("Bodies::reach", nb);
+  bodies.flags = int_v("Bodies::flags", nb);
+  bodies.disk_begin = int_v("Bodies::disk_begin", nb + 1);
+  bodies.force = vec3_v("Bodies::force", nb);
+  disks.n = nd;
+  disks.body = int_v("Disks::body", nd);
+  disks.offset = vec2_v("Disks::offset", nd);
+  disks.radius = real_v("Disks::radius", nd);
+  disks.material = int_v("Disks::material", nd);
+  disks.x = vec2_v("Disks::x", nd);
+  disks.force = vec2_v("Disks::force", nd);
+
+  auto q = Kokkos::create_mirror_view(bodies.q);
+  auto v = Kokkos::create_mirror_view(bodies.v);
+  auto im = Kokkos::create_mirror_view(bodies.inv_mass);
+  auto ii = Kokkos::create_mirror_view(bodies.inv_inertia);
+  auto mass = Kokkos::create_mirror_view(bodies.mass);
+  auto inertia = Kokkos::create_mirror_view(bodies.inertia);
+  auto reach = Kokkos::create_mirror_view(bodies.reach);
+  auto flags = Kokkos::create_mirror_view(bodies.flags);
+  auto begin = Kokkos::create_mirror_view(bodies.disk_begin);
+  auto dbody = Kokkos::create_mirror_view(disks.body);
+  auto off = Kokkos::create_mirror_view(disks.offset);
+  auto rad = Kokkos::create_mirror_view(disks.radius);
+  auto mat = Kokkos::create_mirror_view(disks.material);
+  r_min = 1e300;
+  int d = 0;
+  for (int k = 0; k < nb; ++k) {
+    const auto& s = specs[k];
+    if (s.radii.empty()) throw std::invalid_argument("a body needs at least one disk");
+    // Disks touch along the body axis; mass, centre and inertia from the disks.
+    std::vector<double> pos(s.radii.size());
+    double m = 0, mx = 0;
+    for (size_t i = 0; i < s.radii.size(); ++i) {
+      pos[i] = i == 0 ? 0.0 : pos[i - 1] + s.radii[i - 1] + s.radii[i];
+      double mi = s.density * M_PI * s.radii[i] * s.radii[i];
+      m += mi;
+      mx += mi * pos[i];
+    }
+    double xc = mx / m, I = 0, rch = 0;
+    for (size_t i = 0; i < s.radii.size(); ++i) {
+      double mi = s.density * M_PI * s.radii[i] * s.radii[i], o = pos[i] - xc;
+      I += mi * (0.5 * s.radii[i] * s.radii[i] + o * o);
+      rch = std::max(rch, std::fabs(o) + s.radii[i]);
+    }
+    begin(k) = d;
+    for (size_t i = 0; i < s.radii.size(); ++i, ++d) {
+      dbody(d) = k;
+      off(d, 0) = pos[i] - xc;
+      off(d, 1) = 0;
+      rad(d) = s.radii[i];
+      mat(d) = s.material;
+      r_min = std::min(r_min, s.radii[i]);
+    }
+    q(k, 0) = s.x;
+    q(k, 1) = s.y;
+    q(k, 2) = s.angle;
+    v(k, 0) = s.vx;
+    v(k, 1) = s.vy;
+    v(k, 2) = s.frozen ? 0.0 : s.omega;
+    mass(k) = m;
+    inertia(k) = I;
+    reach(k) = rch;
+    flags(k) = (s.fixed ? kFixed : 0) | (s.frozen ? kRotationFrozen : 0);
+    im(k) = s.fixed ? 0.0 : 1.0 / m;
+    ii(k) = (s.fixed || s.frozen) ? 0.0 : 1.0 / I;
+  }
+  begin(nb) = d;
+  Kokkos::deep_copy(bodies.q, q);
+  Kokkos::deep_copy(bodies.v, v);
+  Kokkos::deep_copy(bodies.inv_mass, im);
+  Kokkos::deep_copy(bodies.inv_inertia, ii);
+  Kokkos::deep_copy(bodies.mass, mass);
+  Kokkos::deep_copy(bodies.inertia, inertia);
+  Kokkos::deep_copy(bodies.reach, reach);
+  Kokkos::deep_copy(bodies.flags, flags);
+  Kokkos::deep_copy(bodies.disk_begin, begin);
+  Kokkos::deep_copy(disks.body, dbody);
+  Kokkos::deep_copy(disks.offset, off);
+  Kokkos::deep_copy(disks.radius, rad);
+  Kokkos::deep_copy(disks.material, mat);
+
+  const int ns = int(segs.size());
+  segments.n = ns;
+  segments.ends = vec4_v("Segments::ends", ns);
+  segments.material = int_v("Segments::material", ns);
+  segments.active = int_v("Segments::active", ns);
+  segments.gate = int_v("Segments::gate", ns);
+  auto ends = Kokkos::create_mirror_view(segments.ends);
+  auto smat = Kokkos::create_mirror_view(segments.material);
+  auto act = Kokkos::create_mirror_view(segments.active);
+  auto gate = Kokkos::create_mirror_view(segments.gate);
+  for (int k = 0; k < ns; ++k) {
+    ends(k, 0) = segs[k].ax;
+    ends(k, 1) = segs[k].ay;
+    ends(k, 2) = segs[k].bx;
+    ends(k, 3) = segs[k].by;
+    smat(k) = segs[k].material;
+    act(k) = 1;
+    gate(k) = segs[k].gate;
+  }
+  Kokkos::deep_copy(segments.ends, ends);
+  Kokkos::deep_copy(segments.material, smat);
+  Kokkos::deep_copy(segments.active, act);
+  Kokkos::deep_copy(segments.gate, gate);
+
+  // Materials: 0 grain, 1 wall.
+  materials.n = 2;
+  materials.mu = real_v("Materials::mu", 4);
+  auto mu = Kokkos::create_mirror_view(materials.mu);
+  mu(0) = settings.mu_grain;
+  mu(1) = mu(2) = mu(3) = settings.mu_wall;
+  Kokkos::deep_copy(materials.mu, mu);
+
+  contacts = Contacts();
+  warm.n = 0;
+  refresh_disks(bodies, disks);
+}
+
+void Engine::set_rotation_frozen(bool frozen) {
+  auto flags = bodies.flags;
+  auto ii = bodies.inv_inertia, I = bodies.inertia;
+  auto v = bodies.v;
+  Kokkos::parallel_for("Engine::set_rotation_frozen", range_t(0, bodies.n), KOKKOS_LAMBDA(int k) {
+    if (flags(k) & kFixed) return;
+    if (frozen) {
+      flags(k) |= kRotationFrozen;
+      ii(k) = 0;
+      v(k, 2) = 0;
+    } else {
+      flags(k) &= ~kRotationFrozen;
+      ii(k) = 1.0 / I(k);
+    }
+  });
+  warm.n = 0;  // the contact problem changed: no warm start across the switch
+}
+
+void Engine::set_segment_active(int k, bool active) {
+  auto sub = Kokkos::subview(segments.active, k);
+  Kokkos::deep_copy(sub, active ? 1 : 0);
+}
+
+// Impulses of contacts that persist (same key) seed the new solve, scaled to dt.
+void Engine::warm_start(double dt) {
+  auto R = contacts.impulse;
+  if (!settings.warm_start || warm.n == 0) {
+    Kokkos::deep_copy(Kokkos::subview(R, Kokkos::make_pair(0, contacts.n), Kokkos::ALL), 0.0);
+    return;
+  }
+  auto key = contacts.key, ok = warm.key;
+  auto oR = warm.impulse;
+  const int on = warm.n;
+  const double scale = dt / warm.dt;
+  Kokkos::parallel_for("Engine::warm_start", range_t(0, contacts.n), KOKKOS_LAMBDA(int k) {
+    int lo = 0, hi = on;
+    const long long want = key(k);
+    while (lo < hi) {
+      int mid = (lo + hi) / 2;
+      if (ok(mid) < want) lo = mid + 1;
+      else hi = mid;
+    }
+    bool hit = lo < on && ok(lo) == want;
+    R(k, 0) = hit ? scale * oR(lo, 0) : 0.0;
+    R(k, 1) = hit ? scale * oR(lo, 1) : 0.0;
+  });
+}
+
+void Engine::substep(double dt, StepStats& st) {
+  Kokkos::Timer clock;
+  detector_.run(bodies, disks, segments, materials, settings.alert * r_min, contacts);
+  warm_start(dt);
+  Kokkos::fence();
+  timers.detect += clock.seconds();
+  clock.reset();
+  st.nscd = nscd_.solve(bodies, contacts, dt);
+  Kokkos::fence();
+  timers.solve += clock.seconds();
+  timers.contact_updates += double(st.nscd.contacts) * st.nscd.iterations;
+  st.total_iterations += st.nscd.iterations;
+  if (!export_path.empty()) {
+    write_fclib(export_path, *this, dt);
+    export_path.clear();
+  }
+  clock.reset();
+  update_positions(bodies, dt);
+  refresh_disks(bodies, disks);
+  Kokkos::fence();
+  timers.integrate += clock.seconds();
+  // Keep this step's impulses for the next warm start.
+  if (int(warm.key.extent(0)) < contacts.n) {
+    warm.key = key_v("Engine::old_key", contacts.capacity);
+    warm.impulse = vec2_v("Engine::old_impulse", contacts.capacity);
+  }
+  auto range = Kokkos::make_pair(0, contacts.n);
+  Kokkos::deep_copy(Kokkos::subview(warm.key, range), Kokkos::subview(contacts.key, range));
+  Kokkos::deep_copy(Kokkos::subview(warm.impulse, range, Kokkos::ALL),
+                    Kokkos::subview(contacts.impulse, range, Kokkos::ALL));
+  warm.n = contacts.n;
+  warm.dt = dt;
+}
+
+StepStats Engine::step(double dt) {
+  StepStats st;
+  sum_disk_forces(bodies, disks);
+  // Sub-steps so that no point moves more than a fraction of the smallest radius.
+  free_velocity(bodies, settings.gx, settings.gy, dt);
+  double vmax = max_point_speed(bodies, bodies.v_free);
+  int n = int(std::ceil(vmax * dt / (settings.substep_fraction * r_min)));
+  n = std::max(1, std::min(n, settings.max_substeps));
+  st.substeps = n;
+  const double h = dt / n;
+  for (int i = 0; i < n; ++i) {
+    if (i > 0 || n > 1) {
+      sum_disk_forces(bodies, disks);
+      free_velocity(bodies, settings.gx, settings.gy, h);
+    }
+    substep(h, st);
+  }
+  return st;
+}
+
+}  // namespace talus

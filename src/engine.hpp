@@ -1,0 +1,85 @@
+#pragma once
+// The grain engine: the state and one Moreau-Jean step, reading like the data path:
+// free velocity -> detect -> warm start -> colour -> NSCD sweeps -> integrate.
+#include <string>
+#include <vector>
+
+#include "kernels/detect.hpp"
+#include "kernels/nscd.hpp"
+#include "kernels/types.hpp"
+
+namespace talus {
+
+// A body as the scene describes it (host side): a line of disks.
+struct BodySpec {
+  double x = 0, y = 0, angle = 0;  // centre of mass, radians
+  double vx = 0, vy = 0, omega = 0;
+  std::vector<double> radii;       // disks along the line, touching
+  double density = 1840;
+  bool fixed = false, frozen = false;
+  int material = 0;
+};
+
+struct SegmentSpec {
+  double ax, ay, bx, by;
+  int material = 1;
+  bool gate = false;
+};
+
+struct EngineSettings {
+  double gx = 0, gy = -9.81;
+  double tol = 1e-6;
+  int max_iterations = 2000;
+  std::string solver = "gauss_seidel";
+  double relaxation = 0.3;
+  bool warm_start = true;
+  double alert = 0.5;            // fraction of the smallest radius
+  double substep_fraction = 0.125;
+  int max_substeps = 64;
+  double mu_grain = 0.9, mu_wall = 0.3;
+};
+
+struct StepStats {
+  NscdStats nscd;     // of the last sub-step; iterations summed over sub-steps
+  int substeps = 1;
+  int total_iterations = 0;
+};
+
+class Engine {
+ public:
+  explicit Engine(const EngineSettings& s);
+  void build(const std::vector<BodySpec>& bodies, const std::vector<SegmentSpec>& segments);
+  StepStats step(double dt);  // one step, sub-stepped when grains move fast
+  void set_rotation_frozen(bool frozen);  // all movable bodies
+  void set_segment_active(int k, bool active);
+
+  Bodies bodies;
+  Disks disks;
+  Segments segments;
+  Materials materials;
+  Contacts contacts;
+  double r_min = 0;  // smallest disk radius
+  EngineSettings settings;
+  std::string export_path;
+  // Accumulated wall time of the phases (fenced) and local solves done, for perf/.
+  struct Timers {
+    double detect = 0, solve = 0, integrate = 0;
+    double contact_updates = 0;  // sum over sub-steps of contacts x iterations
+  } timers;  // if set, the next solved contact problem goes there (FCLIB)
+
+  // Impulses of the last solve, by contact key (part of the checkpoint).
+  struct WarmStart {
+    key_v key;
+    vec2_v impulse;
+    int n = 0;
+    double dt = 0;
+  } warm;
+
+ private:
+  void substep(double dt, StepStats& st);
+  void warm_start(double dt);
+  Detector detector_;
+  Nscd nscd_;
+};
+
+}  // namespace talus

@@ -1,0 +1,102 @@
+// HDF5 + XDMF snapshots of the fluid.
+#include "fluid/fluid_output.hpp"
+
+#include <hdf5.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+namespace talus::fluid {
+
+void write_h5_atomic(const std::string& path, const std::vector<H5Dataset>& sets) {
+  const std::string tmp = path + ".tmp";
+  hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (f < 0) throw std::runtime_error("HDF5: cannot create " + tmp);
+  for (const auto& s : sets) {
+    hsize_t dims[2] = {static_cast<hsize_t>(s.rows), static_cast<hsize_t>(s.cols)};
+    hid_t space = H5Screate_simple(s.cols > 1 ? 2 : 1, dims, nullptr);
+    const bool is_int = !s.ints.empty();
+    hid_t type = is_int ? H5T_NATIVE_LLONG : H5T_NATIVE_DOUBLE;
+    hid_t d = H5Dcreate2(f, s.name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    herr_t rc = is_int ? H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, s.ints.data())
+                       : H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, s.real.data());
+    H5Dclose(d);
+    H5Sclose(space);
+    if (rc < 0) {
+      H5Fclose(f);
+      throw std::runtime_error("HDF5: cannot write " + s.name + " in " + tmp);
+    }
+  }
+  H5Fclose(f);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw std::runtime_error("cannot rename " + tmp + " to " + path);
+}
+
+void SnapshotWriter::write(const FluidSolver& solver, double time) {
+  const auto sol = solver.gather_solution();
+  const auto phi = solver.gather_porosity();
+  if (!out_.writer()) return;
+  const Mesh& m = solver.mesh();
+  const long long nn = m.num_nodes(), nt = m.num_triangles();
+  std::filesystem::create_directories(out_.path("snapshots"));
+  if (!mesh_written_) {
+    H5Dataset nodes{"nodes", std::vector<double>(3 * nn, 0.0), {}, nn, 3};
+    for (long long i = 0; i < nn; ++i) {
+      nodes.real[3 * i] = m.x[2 * i];
+      nodes.real[3 * i + 1] = m.x[2 * i + 1];
+    }
+    H5Dataset tri{"triangles", {}, m.tri, nt, 3};
+    write_h5_atomic(out_.path("snapshots/fluid_mesh.h5"), {nodes, tri});
+    mesh_written_ = true;
+    nodes_ = nn;
+    triangles_ = nt;
+  }
+  char name[64];
+  std::snprintf(name, sizeof name, "fluid_%06d.h5", count());
+  H5Dataset vel{"velocity", std::vector<double>(3 * nn, 0.0), {}, nn, 3};
+  H5Dataset p{"pressure", std::vector<double>(nn), {}, nn, 1};
+  H5Dataset por{"porosity", phi, {}, nn, 1};
+  for (long long i = 0; i < nn; ++i) {
+    vel.real[3 * i] = sol[kDofs * i];
+    vel.real[3 * i + 1] = sol[kDofs * i + 1];
+    p.real[i] = sol[kDofs * i + 2];
+  }
+  write_h5_atomic(out_.path(std::string("snapshots/") + name), {vel, p, por});
+  times_.push_back(time);
+  files_.push_back(name);
+
+  std::ostringstream x;
+  x.precision(17);
+  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+    << "  <Grid Name=\"fluid\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (size_t k = 0; k < times_.size(); ++k) {
+    auto item = [&](const char* file, const char* set, long long rows, int cols, bool is_int) {
+      std::ostringstream s;
+      s << "<DataItem Dimensions=\"" << rows;
+      if (cols > 1) s << " " << cols;
+      s << "\" NumberType=\"" << (is_int ? "Int" : "Float")
+        << "\" Precision=\"8\" Format=\"HDF\">" << file << ":/" << set << "</DataItem>";
+      return s.str();
+    };
+    x << "   <Grid Name=\"step" << k << "\" GridType=\"Uniform\">\n"
+      << "    <Time Value=\"" << times_[k] << "\"/>\n"
+      << "    <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << triangles_ << "\">"
+      << item("fluid_mesh.h5", "triangles", triangles_, 3, true) << "</Topology>\n"
+      << "    <Geometry GeometryType=\"XYZ\">" << item("fluid_mesh.h5", "nodes", nodes_, 3, false)
+      << "</Geometry>\n";
+    const char* f = files_[k].c_str();
+    x << "    <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">"
+      << item(f, "velocity", nodes_, 3, false) << "</Attribute>\n"
+      << "    <Attribute Name=\"pressure\" AttributeType=\"Scalar\" Center=\"Node\">"
+      << item(f, "pressure", nodes_, 1, false) << "</Attribute>\n"
+      << "    <Attribute Name=\"porosity\" AttributeType=\"Scalar\" Center=\"Node\">"
+      << item(f, "porosity", nodes_, 1, false) << "</Attribute>\n"
+      << "   </Grid>\n";
+  }
+  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  out_.write("snapshots/fluid.xdmf", x.str());
+}
+
+}  // namespace talus::fluid

@@ -1,0 +1,187 @@
+// The fluid section of the deck: every key with its default, range and documentation,
+// and the translation of a validated deck into FluidConfig.
+#include <stdexcept>
+
+#include "deck.hpp"
+#include "fluid/fluid_config.hpp"
+
+namespace talus {
+
+void register_fluid_schema(Schema& s) {
+  const double inf = std::numeric_limits<double>::infinity();
+  s.section("fluid", "volume-averaged Navier-Stokes fluid (absent: dry run, no fluid objects)", true);
+  s.text("fluid/case", "none", "fluid-only benchmark run by `talus run` when the deck has no grains",
+         {"poiseuille", "kovasznay", "cavity", "cylinder", "rest", "none"});
+  s.num("fluid/density", 1000.0, "fluid density rho_f (kg/m^3)", 0.0, inf);
+  s.num("fluid/viscosity", 1e-3, "dynamic viscosity eta (Pa s)", 0.0, inf);
+  s.array("fluid/gravity", "[0, 0]", "gravity acting on the fluid (m/s^2)", 2);
+  s.flag("fluid/steady", false, "solve for the steady state instead of time stepping");
+  s.num("fluid/dt", 0.01, "fluid time step (s)", 0.0, inf);
+  s.num("fluid/end_time", 1.0, "end time of a fluid-only transient case (s)", 0.0, inf);
+  s.integer("fluid/output_every", 0, "snapshot every n fluid steps (0: first and last only)", 0,
+            1000000000);
+  s.text("fluid/pressure_form", "total",
+         "total: -grad p (paper eq. 2); phase: -phi grad p (grains' pressure-gradient share folded in)",
+         {"total", "phase"});
+  s.text("fluid/convection", "conservative",
+         "convective term: div(rho v v / phi) (conservative) or rho (v/phi).grad v (advective)",
+         {"conservative", "advective"});
+
+  s.section("fluid/nonlinear", "Newton or Picard iterations per step");
+  s.text("fluid/nonlinear/method", "newton", "linearisation of the convective term", {"newton", "picard"});
+  s.num("fluid/nonlinear/tol", 1e-8, "relative residual reduction that ends the iterations", 0.0, 1.0);
+  s.num("fluid/nonlinear/abs_tol", 1e-12, "absolute residual norm that ends the iterations", 0.0, inf);
+  s.integer("fluid/nonlinear/max_iterations", 30, "iteration limit per step", 1, 10000);
+  s.num("fluid/nonlinear/pseudo_dt", 0.0,
+        "steady solves: first pseudo-time step of pseudo-transient continuation (0: plain Newton)",
+        0.0, inf);
+
+  s.section("fluid/stabilization", "SUPG / PSPG / LSIC factors multiplying the default tau");
+  s.num("fluid/stabilization/supg", 1.0, "factor on tau_SUPG", 0.0, 100.0);
+  s.num("fluid/stabilization/pspg", 1.0, "factor on tau_PSPG", 0.0, 100.0);
+  s.num("fluid/stabilization/lsic", 1.0, "factor on tau_LSIC = h^2 / (8 tau)", 0.0, 100.0);
+
+  s.text("fluid/solver", "belos", "linear solver: Belos Krylov + Ifpack2, or Amesos2 KLU2 (direct)",
+         {"belos", "klu2"});
+  s.text("fluid/krylov", "GMRES", "Belos solver name (GMRES, TFQMR, BICGSTAB, ...)");
+  s.text("fluid/preconditioner", "RILUK", "Ifpack2 preconditioner",
+         {"RILUK", "ILUT", "SCHWARZ", "RELAXATION", "NONE"});
+  s.free("fluid/belos", "Belos parameter list, passed as is (e.g. Maximum Iterations, Num Blocks)");
+  s.free("fluid/ifpack2", "Ifpack2 parameter list, passed as is (e.g. fact: iluk level-of-fill)");
+  s.flag("fluid/verbose", false, "print every nonlinear and linear iteration");
+
+  s.section("fluid/mesh", "gmsh mesh built on rank 0, or a .msh file");
+  s.text("fluid/mesh/type", "rectangle", "geometry", {"rectangle", "channel_cylinder", "file"});
+  s.text("fluid/mesh/file", "", "gmsh .msh file (type file); boundary groups are its physical names");
+  s.array("fluid/mesh/origin", "[0, 0]", "lower-left corner (m)", 2);
+  s.array("fluid/mesh/size", "[1, 1]", "width and height (m)", 2);
+  s.num("fluid/mesh/h", 0.05, "element size (m)", 0.0, inf);
+  s.flag("fluid/mesh/structured", false, "transfinite rectangle with `cells` divisions");
+  s.array("fluid/mesh/cells", "[20, 20]", "divisions along x and y (structured)", 2);
+  s.text("fluid/mesh/arrangement", "AlternateLeft", "triangle arrangement (structured)",
+         {"Left", "Right", "AlternateLeft", "AlternateRight"});
+  s.num("fluid/mesh/grading", 1.0, "gmsh Bump coefficient (<1: finer at both ends; structured)",
+        0.0, inf);
+  s.array("fluid/mesh/refine_box", "[0, 0, 0, 0]", "xmin ymin xmax ymax of the refinement box", 4);
+  s.num("fluid/mesh/refine_h", 0.0, "element size inside the refinement box (0: none)", 0.0, inf);
+  s.array("fluid/mesh/cylinder_center", "[0.2, 0.2]", "cylinder centre (channel_cylinder)", 2);
+  s.num("fluid/mesh/cylinder_radius", 0.05, "cylinder radius (m)", 0.0, inf);
+  s.num("fluid/mesh/cylinder_h", 0.005, "element size on the cylinder (m)", 0.0, inf);
+  s.num("fluid/mesh/growth", 0.2, "size growth per unit distance from the cylinder", 0.0, inf);
+
+  s.section("fluid/bc", "boundary conditions by physical group name, applied in deck order");
+  s.section("fluid/bc/*", "one boundary group (rectangle: bottom right top left; channel: inlet "
+                          "outlet walls cylinder)");
+  s.text("fluid/bc/*/type", "noslip",
+         "noslip | slip (zero normal velocity) | velocity | pressure (normal traction -p n, zero "
+         "tangential velocity) | outflow (traction free)",
+         {"noslip", "slip", "velocity", "pressure", "outflow"});
+  s.text("fluid/bc/*/profile", "uniform", "velocity profile: uniform, parabolic along the group "
+         "(peak = velocity), kovasznay (exact, Re = rho/eta)", {"uniform", "parabolic", "kovasznay"});
+  s.array("fluid/bc/*/velocity", "[0, 0]", "prescribed velocity or parabola peak (m/s)", 2);
+  s.num("fluid/bc/*/pressure", 0.0, "prescribed pressure (Pa, type pressure)");
+
+  s.section("fluid/pressure_pin", "fix the pressure level at one node when no condition does");
+  s.text("fluid/pressure_pin/mode", "auto", "auto: pin when no pressure/outflow boundary",
+         {"auto", "on", "off"});
+  s.array("fluid/pressure_pin/point", "[0, 0]", "the node nearest this point has p = 0", 2);
+
+  s.section("fluid/porosity", "initial porosity of fluid-only cases: base + amp sin(2 pi x/l) cos(2 pi y/l)");
+  s.num("fluid/porosity/base", 1.0, "mean porosity", 0.0, 1.0);
+  s.num("fluid/porosity/amplitude", 0.0, "amplitude of the porosity modulation", 0.0, 1.0);
+  s.num("fluid/porosity/wavelength", 1.0, "wavelength l of the modulation (m)", 0.0, inf);
+}
+
+namespace fluid {
+
+namespace {
+
+BcType bc_type(const std::string& t) {
+  if (t == "noslip") return BcType::NoSlip;
+  if (t == "slip") return BcType::Slip;
+  if (t == "velocity") return BcType::Velocity;
+  if (t == "pressure") return BcType::Pressure;
+  if (t == "outflow") return BcType::Outflow;
+  throw DeckError("fluid/bc: unknown type '" + t + "'");
+}
+
+Profile profile(const std::string& p) {
+  if (p == "parabolic") return Profile::Parabolic;
+  if (p == "kovasznay") return Profile::Kovasznay;
+  return Profile::Uniform;
+}
+
+void copy2(const std::vector<double>& a, double* d, size_t n = 2) {
+  for (size_t i = 0; i < n && i < a.size(); ++i) d[i] = a[i];
+}
+
+}  // namespace
+
+FluidConfig config_from_deck(const Deck& deck) {
+  FluidConfig c;
+  if (!deck.has("fluid")) return c;
+  c.case_name = deck.text("fluid/case");
+  c.density = deck.num("fluid/density");
+  c.viscosity = deck.num("fluid/viscosity");
+  copy2(deck.array("fluid/gravity"), c.gravity);
+  c.steady = deck.flag("fluid/steady");
+  c.dt = deck.num("fluid/dt");
+  c.end_time = deck.num("fluid/end_time");
+  c.output_every = deck.integer("fluid/output_every");
+  c.pressure_form = deck.text("fluid/pressure_form") == "phase" ? PressureForm::Phase : PressureForm::Total;
+  c.convection = deck.text("fluid/convection") == "advective" ? Convection::Advective
+                                                               : Convection::Conservative;
+  c.newton = deck.text("fluid/nonlinear/method") == "newton";
+  c.nl_rtol = deck.num("fluid/nonlinear/tol");
+  c.nl_atol = deck.num("fluid/nonlinear/abs_tol");
+  c.nl_max_iterations = deck.integer("fluid/nonlinear/max_iterations");
+  c.pseudo_dt = deck.num("fluid/nonlinear/pseudo_dt");
+  c.c_supg = deck.num("fluid/stabilization/supg");
+  c.c_pspg = deck.num("fluid/stabilization/pspg");
+  c.c_lsic = deck.num("fluid/stabilization/lsic");
+  c.solver = deck.text("fluid/solver");
+  c.krylov = deck.text("fluid/krylov");
+  c.preconditioner = deck.text("fluid/preconditioner");
+  if (deck.has("fluid/belos")) c.belos = deck.list("fluid/belos");
+  if (deck.has("fluid/ifpack2")) c.ifpack2 = deck.list("fluid/ifpack2");
+  c.verbose_solver = deck.flag("fluid/verbose");
+
+  MeshSpec& m = c.mesh;
+  m.type = deck.text("fluid/mesh/type");
+  m.file = deck.text("fluid/mesh/file");
+  copy2(deck.array("fluid/mesh/origin"), m.origin);
+  copy2(deck.array("fluid/mesh/size"), m.size);
+  m.h = deck.num("fluid/mesh/h");
+  m.structured = deck.flag("fluid/mesh/structured");
+  auto cells = deck.array("fluid/mesh/cells");
+  for (int i = 0; i < 2 && i < static_cast<int>(cells.size()); ++i) m.cells[i] = static_cast<int>(cells[i]);
+  m.arrangement = deck.text("fluid/mesh/arrangement");
+  m.grading = deck.num("fluid/mesh/grading");
+  copy2(deck.array("fluid/mesh/refine_box"), m.refine_box, 4);
+  m.refine_h = deck.num("fluid/mesh/refine_h");
+  copy2(deck.array("fluid/mesh/cylinder_center"), m.cylinder_center);
+  m.cylinder_radius = deck.num("fluid/mesh/cylinder_radius");
+  m.cylinder_h = deck.num("fluid/mesh/cylinder_h");
+  m.growth = deck.num("fluid/mesh/growth");
+
+  if (deck.has("fluid/bc"))
+    for (const auto& name : deck.names("fluid/bc")) {
+      const std::string p = "fluid/bc/" + name + "/";
+      BoundaryCondition bc;
+      bc.group = name;
+      bc.type = bc_type(deck.text(p + "type"));
+      bc.profile = profile(deck.text(p + "profile"));
+      copy2(deck.array(p + "velocity"), bc.velocity);
+      bc.pressure = deck.num(p + "pressure");
+      c.bcs.push_back(bc);
+    }
+  c.pin_mode = deck.text("fluid/pressure_pin/mode");
+  copy2(deck.array("fluid/pressure_pin/point"), c.pin_point);
+  c.porosity_base = deck.num("fluid/porosity/base");
+  c.porosity_amplitude = deck.num("fluid/porosity/amplitude");
+  c.porosity_wavelength = deck.num("fluid/porosity/wavelength");
+  return c;
+}
+
+}  // namespace fluid
+}  // namespace talus

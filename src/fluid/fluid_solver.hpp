@@ -1,0 +1,130 @@
+#pragma once
+// The fluid solver: stabilised P1-P1 volume-averaged Navier-Stokes on a gmsh mesh,
+// distributed over MPI ranks by Tpetra (owned nodes, overlapped maps, FE graph built
+// once), backward Euler in time, Newton or Picard per step.
+//
+// Coupling contract (grains <-> fluid, explicit, one fluid step per grain steps):
+//   solver.set_porosity(phi_owned);           // P1 nodal porosity in (0, 1]
+//   solver.set_momentum_source(f_owned);      // nodal force density (N/m^3), e.g. minus
+//                                             // the drag of the grains projected with P1
+//   solver.step(dt);
+//   solver.sample(points, u, p, grad_p);      // fields at disk centres
+// Nodal fields are given on the owned nodes of this rank, in owned_nodes() order.
+#include <mpi.h>
+
+#include <Teuchos_RCP.hpp>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fluid/assembly.hpp"
+#include "fluid/fluid_config.hpp"
+#include "fluid/fluid_types.hpp"
+#include "fluid/linear_solver.hpp"
+#include "fluid/mesh.hpp"
+
+namespace talus::fluid {
+
+struct NonlinearStats {
+  int iterations = 0;        // Newton / Picard iterations of the last solve
+  int linear_iterations = 0; // Krylov iterations summed over them
+  double residual0 = 0;      // |R| before the first iteration
+  double residual = 0;       // |R| after the last one
+  bool converged = false;
+  double assembly_seconds = 0;
+  double solve_seconds = 0;   // linear set-up + solve
+  double linear_setup_seconds = 0;  // preconditioner / factorisation
+  double linear_solve_seconds = 0;  // Krylov iterations / triangular solves
+  double achieved_tol = 0;          // last linear solve
+  long long elements_assembled = 0;
+};
+
+// Values at points (NaN outside the mesh).
+struct PointValues {
+  std::vector<double> u;       // 2 per point: superficial velocity v
+  std::vector<double> p;       // 1 per point
+  std::vector<double> grad_p;  // 2 per point
+  std::vector<double> porosity;
+};
+
+class FluidSolver {
+ public:
+  FluidSolver(const FluidConfig& cfg, MPI_Comm comm);
+  FluidSolver(const FluidConfig& cfg, Mesh mesh, MPI_Comm comm);  // mesh from elsewhere
+  ~FluidSolver();
+
+  const FluidConfig& config() const { return cfg_; }
+  const Mesh& mesh() const { return mesh_; }
+  MPI_Comm comm() const { return comm_; }
+  int rank() const { return rank_; }
+  long long num_owned_nodes() const { return owned_end_ - owned_begin_; }
+  long long owned_begin() const { return owned_begin_; }  // owned node ids are contiguous
+  double time() const { return time_; }
+
+  // Nodal fields on owned nodes (size num_owned_nodes()), or as functions of x.
+  void set_porosity(const std::vector<double>& phi);
+  void set_porosity(const std::function<double(double, double)>& phi);
+  void set_momentum_source(const std::vector<double>& f);  // 2 per owned node
+  void set_momentum_source(const std::function<void(double, double, double*)>& f);
+  void set_state(const std::function<void(double, double, double*)>& vp);  // initial (vx, vy, p)
+
+  // One backward-Euler step of length dt (porosity set for t + dt beforehand).
+  NonlinearStats step(double dt);
+  // Steady solution (no time derivative), pseudo-transient continuation if configured.
+  NonlinearStats solve_steady();
+
+  // The full solution on every rank: 3 per node (vx, vy, p), node id order.
+  std::vector<double> gather_solution() const;
+  std::vector<double> gather_porosity() const;
+  // Point evaluation (collective: gathers the solution).
+  PointValues sample(const std::vector<double>& points) const;
+  // Force of the fluid on the boundary group (sum of consistent reactions at its
+  // Dirichlet nodes; needs a Dirichlet velocity condition on the group).
+  void boundary_force(const std::string& group, double F[2]) const;
+
+  const NonlinearStats& last_stats() const { return stats_; }
+  long long num_elements_owned() const { return static_cast<long long>(elem_ids_.size()); }
+  // One residual-only and one residual+matrix assembly, for benchmarks.
+  double time_assembly(bool matrix, int repeats);
+
+ private:
+  void setup();
+  void setup_boundary_conditions();
+  void refresh_porosity_overlap();
+  NonlinearStats nonlinear_solve(double inv_dt, bool steady);
+  void assemble_system(double inv_dt, double inv_dt_pseudo, bool matrix);
+  double residual_norm() const;
+
+  FluidConfig cfg_;
+  MPI_Comm comm_;
+  int rank_ = 0, nranks_ = 1;
+  Mesh mesh_;
+  long long owned_begin_ = 0, owned_end_ = 0;
+  std::vector<long long> elem_ids_;       // owned triangles
+  std::vector<long long> overlap_nodes_;  // owned first, then ghosts (node ids)
+  double time_ = 0.0;
+
+  Teuchos::RCP<const Teuchos::Comm<int>> tcomm_;
+  Teuchos::RCP<const map_t> owned_map_, overlap_map_;
+  Teuchos::RCP<import_t> importer_;  // owned -> overlap
+  Teuchos::RCP<graph_t> graph_;
+  Teuchos::RCP<matrix_t> A_;
+  Teuchos::RCP<femv_t> R_;
+  Teuchos::RCP<mv_t> x_, x_old_;          // owned solution (now, previous time level)
+  Teuchos::RCP<mv_t> xo_, xo_old_;        // overlap copies
+  Teuchos::RCP<mv_t> rhs_, dx_;
+  std::vector<double> porosity_owned_, porosity_old_owned_, source_owned_;
+  AssemblyData data_;
+  std::vector<char> dirichlet_owned_;     // per owned dof
+  std::vector<double> dirichlet_value_;   // per owned dof
+  std::unique_ptr<LinearSolver> linear_;
+  NonlinearStats stats_;
+  bool has_pressure_level_ = false;
+  long long pinned_node_ = -1;
+};
+
+// Exact Kovasznay solution at Re (u = 1 - e^{lx} cos 2 pi y, ...).
+void kovasznay_exact(double re, double x, double y, double* vp);
+
+}  // namespace talus::fluid

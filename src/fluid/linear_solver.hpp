@@ -1,0 +1,36 @@
+#pragma once
+// Linear solves of the fluid: Belos (GMRES by default) preconditioned by Ifpack2, both
+// configured by the deck's sublists, or Amesos2 KLU2 as the direct reference.
+// The matrix keeps its graph for the whole run: symbolic set-up happens once, the
+// numeric set-up after every assembly (update()).
+#include <Teuchos_RCP.hpp>
+#include <memory>
+#include <string>
+
+#include "fluid/fluid_config.hpp"
+#include "fluid/fluid_types.hpp"
+
+namespace talus::fluid {
+
+struct SolveStats {
+  int iterations = 0;       // Krylov iterations (1 for a direct solve)
+  double achieved_tol = 0;  // relative residual reported by Belos, 0 for KLU2
+  bool converged = true;
+  double setup_seconds = 0;
+  double solve_seconds = 0;
+};
+
+class LinearSolver {
+ public:
+  LinearSolver(const FluidConfig& cfg, Teuchos::RCP<crs_t> A);
+  ~LinearSolver();
+  void update();  // numeric factorisation / preconditioner after the values changed
+  SolveStats solve(const mv_t& b, mv_t& x);  // x: initial guess in, solution out
+  double last_setup_seconds() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace talus::fluid

@@ -1,0 +1,89 @@
+// HDF5 helpers (serial use of the parallel library: one rank writes).
+#include "io/h5.hpp"
+
+#include <stdexcept>
+
+namespace talus::h5 {
+
+File::File(const std::string& path, bool write) {
+  id_ = write ? H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT)
+              : H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (id_ < 0) throw std::runtime_error("HDF5: cannot " + std::string(write ? "create " : "open ") + path);
+}
+File::~File() {
+  if (id_ >= 0) H5Fclose(id_);
+}
+void File::group(const std::string& name) {
+  if (exists(name)) return;
+  hid_t g = H5Gcreate2(id_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (g < 0) throw std::runtime_error("HDF5: cannot create group " + name);
+  H5Gclose(g);
+}
+bool File::exists(const std::string& name) const { return H5Lexists(id_, name.c_str(), H5P_DEFAULT) > 0; }
+
+namespace {
+void write_any(hid_t f, const std::string& name, hid_t type, const void* data, const std::vector<hsize_t>& dims) {
+  hid_t space = H5Screate_simple(int(dims.size()), dims.data(), nullptr);
+  hid_t set = H5Dcreate2(f, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (set < 0) throw std::runtime_error("HDF5: cannot create dataset " + name);
+  bool empty = false;
+  for (auto d : dims) empty |= d == 0;
+  if (!empty && H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+    throw std::runtime_error("HDF5: cannot write " + name);
+  H5Dclose(set);
+  H5Sclose(space);
+}
+void read_any(hid_t f, const std::string& name, hid_t type, void* data) {
+  hid_t set = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
+  if (set < 0) throw std::runtime_error("HDF5: no dataset " + name);
+  if (H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) throw std::runtime_error("HDF5: cannot read " + name);
+  H5Dclose(set);
+}
+}  // namespace
+
+void File::write(const std::string& n, const double* d, std::vector<hsize_t> dims) { write_any(id_, n, H5T_NATIVE_DOUBLE, d, dims); }
+void File::write(const std::string& n, const int* d, std::vector<hsize_t> dims) { write_any(id_, n, H5T_NATIVE_INT, d, dims); }
+void File::write(const std::string& n, const long long* d, std::vector<hsize_t> dims) { write_any(id_, n, H5T_NATIVE_LLONG, d, dims); }
+void File::read(const std::string& n, double* d) const { read_any(id_, n, H5T_NATIVE_DOUBLE, d); }
+void File::read(const std::string& n, int* d) const { read_any(id_, n, H5T_NATIVE_INT, d); }
+void File::read(const std::string& n, long long* d) const { read_any(id_, n, H5T_NATIVE_LLONG, d); }
+
+std::vector<hsize_t> File::dims(const std::string& name) const {
+  hid_t set = H5Dopen2(id_, name.c_str(), H5P_DEFAULT);
+  if (set < 0) throw std::runtime_error("HDF5: no dataset " + name);
+  hid_t space = H5Dget_space(set);
+  int rank = H5Sget_simple_extent_ndims(space);
+  std::vector<hsize_t> d(rank);
+  H5Sget_simple_extent_dims(space, d.data(), nullptr);
+  H5Sclose(space);
+  H5Dclose(set);
+  return d;
+}
+
+void File::attr(const std::string& name, double v) {
+  hid_t space = H5Screate(H5S_SCALAR);
+  hid_t a = H5Acreate2(id_, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, H5T_NATIVE_DOUBLE, &v);
+  H5Aclose(a);
+  H5Sclose(space);
+}
+void File::attr(const std::string& name, const std::string& v) {
+  hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, v.size() + 1);
+  hid_t space = H5Screate(H5S_SCALAR);
+  hid_t a = H5Acreate2(id_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, type, v.c_str());
+  H5Aclose(a);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+double File::attr_num(const std::string& name) const {
+  hid_t a = H5Aopen(id_, name.c_str(), H5P_DEFAULT);
+  if (a < 0) throw std::runtime_error("HDF5: no attribute " + name);
+  double v = 0;
+  H5Aread(a, H5T_NATIVE_DOUBLE, &v);
+  H5Aclose(a);
+  return v;
+}
+
+}  // namespace talus::h5

@@ -1,0 +1,98 @@
+// Output folder: atomic writes, summary.json, series.csv, log.txt.
+#include "io/output.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace talus {
+
+void write_atomic(const std::string& path, const std::string& content) {
+  std::filesystem::path p(path);
+  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+  std::string tmp = path + ".tmp." + std::to_string(getpid());
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+    f << content;
+    f.flush();
+    if (!f) throw std::runtime_error("write failed: " + tmp);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
+}
+
+namespace {
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream os;
+  os << std::setprecision(12) << v;
+  return os.str();
+}
+std::string json_string(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    if (c == '\n') { o += "\\n"; continue; }
+    o += c;
+  }
+  return o + "\"";
+}
+}  // namespace
+
+void Summary::set(const std::string& key, double value) { entries_[key] = json_number(value); }
+void Summary::set(const std::string& key, const std::string& value) { entries_[key] = json_string(value); }
+void Summary::set_array(const std::string& key, const std::vector<double>& values) {
+  std::string s = "[";
+  for (size_t i = 0; i < values.size(); ++i) s += (i ? ", " : "") + json_number(values[i]);
+  entries_[key] = s + "]";
+}
+std::string Summary::json() const {
+  std::string s = "{\n";
+  size_t i = 0;
+  for (const auto& [k, v] : entries_) s += "  " + json_string(k) + ": " + v + (++i < entries_.size() ? ",\n" : "\n");
+  return s + "}\n";
+}
+
+void Series::columns(const std::vector<std::string>& names) {
+  if (!names_.empty() && names_ != names) throw std::logic_error("series columns changed");
+  names_ = names;
+}
+void Series::row(const std::vector<double>& values) {
+  if (values.size() != names_.size()) throw std::logic_error("series row has the wrong width");
+  rows_.push_back(values);
+}
+std::string Series::csv() const {
+  std::ostringstream os;
+  for (size_t i = 0; i < names_.size(); ++i) os << (i ? "," : "") << names_[i];
+  os << "\n" << std::setprecision(10);
+  for (const auto& r : rows_) {
+    for (size_t i = 0; i < r.size(); ++i) os << (i ? "," : "") << r[i];
+    os << "\n";
+  }
+  return os.str();
+}
+
+Output::Output(const std::string& dir, bool rank0, bool quiet) : dir_(dir), rank0_(rank0), quiet_(quiet) {
+  if (rank0_) std::filesystem::create_directories(dir_);
+}
+void Output::log(const std::string& line) {
+  log_ += line + "\n";
+  if (rank0_ && !quiet_) std::cout << line << std::endl;
+}
+void Output::write(const std::string& rel, const std::string& content) {
+  if (rank0_) write_atomic(path(rel), content);
+}
+void Output::flush() {
+  if (!rank0_) return;
+  if (!series_.names().empty()) write("series.csv", series_.csv());
+  write("summary.json", summary_.json());
+  write("log.txt", log_);
+}
+
+}  // namespace talus

@@ -1,0 +1,259 @@
+// Snapshots (HDF5 + an XDMF temporal collection ParaView opens) and checkpoints
+// (the whole engine state, so a restarted run continues bit for bit).
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "io/h5.hpp"
+#include "simulation.hpp"
+
+namespace talus {
+
+namespace {
+
+std::string xdmf_item(const std::string& file, const std::string& set, size_t n, int cols, bool integer = false) {
+  std::ostringstream os;
+  os << "<DataItem Dimensions=\"" << n;
+  if (cols > 1) os << " " << cols;
+  os << "\" NumberType=\"" << (integer ? "Int" : "Float") << "\" Precision=\"" << (integer ? 4 : 8)
+     << "\" Format=\"HDF\">" << file << ":" << set << "</DataItem>";
+  return os.str();
+}
+
+// Writes an HDF5 file through a temporary name.
+template <class F>
+void h5_atomic(const std::string& path, F&& body) {
+  std::string tmp = path + ".tmp";
+  {
+    h5::File f(tmp, true);
+    body(f);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
+}
+
+}  // namespace
+
+void Simulation::snapshot() {
+  if (!out.writer()) return;
+  const auto& d = engine.disks;
+  const auto& b = engine.bodies;
+  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d.x);
+  auto r = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d.radius);
+  auto body = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d.body);
+  auto q = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b.q);
+  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b.v);
+  const size_t nd = d.n, nb = b.n;
+  std::vector<double> dxyz(3 * nd), dvel(3 * nd), dspeed(nd), drad(nd), gxyz(3 * nb), gvel(3 * nb), gang(nb);
+  std::vector<int> dbody(nd);
+  for (size_t i = 0; i < nd; ++i) {
+    int k = body(i);
+    double rx = x(i, 0) - q(k, 0), ry = x(i, 1) - q(k, 1);
+    dxyz[3 * i] = x(i, 0);
+    dxyz[3 * i + 1] = x(i, 1);
+    dvel[3 * i] = v(k, 0) - v(k, 2) * ry;
+    dvel[3 * i + 1] = v(k, 1) + v(k, 2) * rx;
+    dspeed[i] = std::hypot(dvel[3 * i], dvel[3 * i + 1]);
+    drad[i] = r(i);
+    dbody[i] = k;
+  }
+  for (size_t k = 0; k < nb; ++k) {
+    gxyz[3 * k] = q(k, 0);
+    gxyz[3 * k + 1] = q(k, 1);
+    gvel[3 * k] = v(k, 0);
+    gvel[3 * k + 1] = v(k, 1);
+    gvel[3 * k + 2] = v(k, 2);
+    gang[k] = q(k, 2);
+  }
+  char name[64];
+  std::snprintf(name, sizeof name, "grains_%06d.h5", snapshot_index_);
+  std::filesystem::create_directories(out.path("snapshots"));
+  const bool with_contacts = deck.flag("run/snapshot_contacts");
+  std::vector<double> cxyz;
+  std::vector<double> cforce;
+  if (with_contacts) {
+    const auto& c = engine.contacts;
+    auto cb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.body);
+    auto R = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.impulse);
+    auto ab = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.arm_b);
+    for (int k = 0; k < c.n; ++k) {
+      int a = cb(k, 0), bb = cb(k, 1);
+      double px = q(bb, 0) + ab(k, 0), py = q(bb, 1) + ab(k, 1);
+      double ax = a >= 0 ? q(a, 0) : px, ay = a >= 0 ? q(a, 1) : py;
+      cxyz.insert(cxyz.end(), {ax, ay, 0.0, q(bb, 0), q(bb, 1), 0.0});
+      cforce.push_back(R(k, 0) / dt);
+    }
+  }
+  h5_atomic(out.path(std::string("snapshots/") + name), [&](h5::File& f) {
+    f.attr("time", time);
+    f.group("disks");
+    f.group("grains");
+    f.write("disks/xyz", dxyz.data(), {nd, 3});
+    f.write("disks/velocity", dvel.data(), {nd, 3});
+    f.write("disks/speed", dspeed.data(), {nd});
+    f.write("disks/radius", drad.data(), {nd});
+    f.write("disks/body", dbody.data(), {nd});
+    f.write("grains/xyz", gxyz.data(), {nb, 3});
+    f.write("grains/velocity", gvel.data(), {nb, 3});
+    f.write("grains/angle", gang.data(), {nb});
+    if (with_contacts) {
+      f.group("contacts");
+      size_t nc = cforce.size();
+      f.write("contacts/xyz", cxyz.data(), {2 * nc, 3});
+      f.write("contacts/normal_force", cforce.data(), {nc});
+    }
+  });
+  std::ostringstream g;
+  g << "    <Grid Name=\"disks\" GridType=\"Uniform\">\n      <Time Value=\"" << time << "\"/>\n"
+    << "      <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << nd << "\"/>\n"
+    << "      <Geometry GeometryType=\"XYZ\">" << xdmf_item(name, "/disks/xyz", nd, 3) << "</Geometry>\n"
+    << "      <Attribute Name=\"radius\" Center=\"Node\">" << xdmf_item(name, "/disks/radius", nd, 1) << "</Attribute>\n"
+    << "      <Attribute Name=\"speed\" Center=\"Node\">" << xdmf_item(name, "/disks/speed", nd, 1) << "</Attribute>\n"
+    << "      <Attribute Name=\"velocity\" Center=\"Node\" AttributeType=\"Vector\">"
+    << xdmf_item(name, "/disks/velocity", nd, 3) << "</Attribute>\n"
+    << "      <Attribute Name=\"body\" Center=\"Node\">" << xdmf_item(name, "/disks/body", nd, 1, true)
+    << "</Attribute>\n    </Grid>\n";
+  xdmf_ += g.str();
+  std::string doc = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+                    "  <Grid Name=\"grains\" GridType=\"Collection\" CollectionType=\"Temporal\">\n" +
+                    xdmf_ + "  </Grid>\n </Domain>\n</Xdmf>\n";
+  write_atomic(out.path("snapshots/grains.xdmf"), doc);
+  ++snapshot_index_;
+}
+
+struct CheckpointIO {
+  static void save(Simulation& s, h5::File& f) {
+    const Engine& e = s.engine;
+    f.attr("time", s.time);
+    f.attr("step", double(s.step));
+    f.attr("stage", double(s.stage));
+    f.attr("snapshot_index", double(s.snapshot_index_));
+    f.attr("next_snapshot", s.next_snapshot_);
+    f.attr("next_checkpoint", s.next_checkpoint_);
+    f.attr("warm_n", double(e.warm.n));
+    f.attr("warm_dt", e.warm.dt);
+    f.attr("r_min", e.r_min);
+    f.attr("xdmf", s.xdmf_);
+    f.attr("total_iterations", double(s.total_iterations));
+    f.attr("total_steps_solved", double(s.total_steps_solved));
+    f.attr("max_penetration", s.max_penetration);
+    f.attr("max_contacts", double(s.max_contacts));
+    f.attr("max_iterations_seen", double(s.max_iterations_seen));
+    f.write("stage_marks", s.stage_marks.data(), {s.stage_marks.size()});
+    f.group("bodies");
+    f.group("disks");
+    f.group("segments");
+    const auto& b = e.bodies;
+    f.write_view("bodies/q", b.q, b.n);
+    f.write_view("bodies/v", b.v, b.n);
+    f.write_view("bodies/inv_mass", b.inv_mass, b.n);
+    f.write_view("bodies/inv_inertia", b.inv_inertia, b.n);
+    f.write_view("bodies/mass", b.mass, b.n);
+    f.write_view("bodies/inertia", b.inertia, b.n);
+    f.write_view("bodies/reach", b.reach, b.n);
+    f.write_view("bodies/flags", b.flags, b.n);
+    f.write_view("bodies/disk_begin", b.disk_begin, b.n + 1);
+    const auto& d = e.disks;
+    f.write_view("disks/body", d.body, d.n);
+    f.write_view("disks/offset", d.offset, d.n);
+    f.write_view("disks/radius", d.radius, d.n);
+    f.write_view("disks/material", d.material, d.n);
+    f.write_view("disks/force", d.force, d.n);
+    const auto& sg = e.segments;
+    f.write_view("segments/ends", sg.ends, sg.n);
+    f.write_view("segments/material", sg.material, sg.n);
+    f.write_view("segments/active", sg.active, sg.n);
+    f.write_view("segments/gate", sg.gate, sg.n);
+    f.write_view("warm_key", e.warm.key, e.warm.n);
+    f.write_view("warm_impulse", e.warm.impulse, e.warm.n);
+    const auto& ser = s.out.series();
+    std::vector<double> rows;
+    for (size_t i = 0; i < ser.rows(); ++i) rows.insert(rows.end(), ser.row_at(i).begin(), ser.row_at(i).end());
+    f.write("series", rows.data(), {ser.rows(), ser.names().size()});
+  }
+
+  static void load(Simulation& s, h5::File& f) {
+    Engine& e = s.engine;
+    s.time = f.attr_num("time");
+    s.step = long(f.attr_num("step"));
+    s.stage = int(f.attr_num("stage"));
+    s.snapshot_index_ = int(f.attr_num("snapshot_index"));
+    s.next_snapshot_ = f.attr_num("next_snapshot");
+    s.next_checkpoint_ = f.attr_num("next_checkpoint");
+    s.total_iterations = long(f.attr_num("total_iterations"));
+    s.total_steps_solved = long(f.attr_num("total_steps_solved"));
+    s.max_penetration = f.attr_num("max_penetration");
+    s.max_contacts = int(f.attr_num("max_contacts"));
+    s.max_iterations_seen = int(f.attr_num("max_iterations_seen"));
+    e.r_min = f.attr_num("r_min");
+    auto marks = f.dims("stage_marks");
+    s.stage_marks.assign(marks[0], 0.0);
+    if (marks[0]) f.read("stage_marks", s.stage_marks.data());
+    {
+      hid_t a = H5Aopen(f.id(), "xdmf", H5P_DEFAULT);
+      hid_t t = H5Aget_type(a);
+      std::string buf(H5Tget_size(t), '\0');
+      H5Aread(a, t, buf.data());
+      H5Tclose(t);
+      H5Aclose(a);
+      s.xdmf_ = buf.c_str();
+    }
+    auto& b = e.bodies;
+    b.q = f.read_view<vec3_v>("bodies/q", "Bodies::q");
+    b.n = int(b.q.extent(0));
+    b.v = f.read_view<vec3_v>("bodies/v", "Bodies::v");
+    b.v_free = vec3_v("Bodies::v_free", b.n);
+    b.inv_mass = f.read_view<real_v>("bodies/inv_mass", "Bodies::inv_mass");
+    b.inv_inertia = f.read_view<real_v>("bodies/inv_inertia", "Bodies::inv_inertia");
+    b.mass = f.read_view<real_v>("bodies/mass", "Bodies::mass");
+    b.inertia = f.read_view<real_v>("bodies/inertia", "Bodies::inertia");
+    b.reach = f.read_view<real_v>("bodies/reach", "Bodies::reach");
+    b.flags = f.read_view<int_v>("bodies/flags", "Bodies::flags");
+    b.disk_begin = f.read_view<int_v>("bodies/disk_begin", "Bodies::disk_begin");
+    b.force = vec3_v("Bodies::force", b.n);
+    auto& d = e.disks;
+    d.body = f.read_view<int_v>("disks/body", "Disks::body");
+    d.n = int(d.body.extent(0));
+    d.offset = f.read_view<vec2_v>("disks/offset", "Disks::offset");
+    d.radius = f.read_view<real_v>("disks/radius", "Disks::radius");
+    d.material = f.read_view<int_v>("disks/material", "Disks::material");
+    d.force = f.read_view<vec2_v>("disks/force", "Disks::force");
+    d.x = vec2_v("Disks::x", d.n);
+    auto& sg = e.segments;
+    sg.ends = f.read_view<vec4_v>("segments/ends", "Segments::ends");
+    sg.n = int(sg.ends.extent(0));
+    sg.material = f.read_view<int_v>("segments/material", "Segments::material");
+    sg.active = f.read_view<int_v>("segments/active", "Segments::active");
+    sg.gate = f.read_view<int_v>("segments/gate", "Segments::gate");
+    e.warm.n = int(f.attr_num("warm_n"));
+    e.warm.dt = f.attr_num("warm_dt");
+    e.warm.key = f.read_view<key_v>("warm_key", "Engine::old_key");
+    e.warm.impulse = f.read_view<vec2_v>("warm_impulse", "Engine::old_impulse");
+    e.contacts = Contacts();
+    refresh_disks(b, d);
+    auto dims = f.dims("series");
+    std::vector<double> rows(dims[0] * dims[1]);
+    if (!rows.empty()) f.read("series", rows.data());
+    auto& ser = s.out.series();
+    auto names = s.base_columns_;
+    names.insert(names.end(), s.extra_columns.begin(), s.extra_columns.end());
+    ser = Series();
+    if (dims[0] > 0) ser.columns(names);
+    for (size_t i = 0; i < dims[0]; ++i)
+      ser.row(std::vector<double>(rows.begin() + i * dims[1], rows.begin() + (i + 1) * dims[1]));
+  }
+};
+
+void Simulation::checkpoint() {
+  if (!out.writer()) return;
+  h5_atomic(out.path("checkpoint.h5"), [&](h5::File& f) { CheckpointIO::save(*this, f); });
+}
+
+bool Simulation::restore() {
+  std::string p = out.path("checkpoint.h5");
+  if (!std::filesystem::exists(p)) return false;
+  h5::File f(p, false);
+  CheckpointIO::load(*this, f);
+  return true;
+}
+
+}  // namespace talus

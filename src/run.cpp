@@ -1,0 +1,98 @@
+// run_deck: output folder, banner, scene dispatch, summary, plots.
+#include "run.hpp"
+
+#include <mpi.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "cli.hpp"
+#include "diagnostics.hpp"
+#include "simulation.hpp"
+
+namespace talus {
+
+namespace {
+
+std::string plot_script() {
+  // Installed next to the binary's prefix, or the source tree's copy.
+  for (std::string p : {std::string(TALUS_SOURCE_DIR) + "/tools/talus_plot.py"})
+    if (std::filesystem::exists(p)) return p;
+  return "";
+}
+
+void summarise_engine(Simulation& sim) {
+  auto& s = sim.out.summary();
+  s.set("time", sim.time);
+  s.set("steps", double(sim.step));
+  s.set("grains", double(sim.engine.bodies.n));
+  s.set("disks", double(sim.engine.disks.n));
+  s.set("nscd.total_iterations", double(sim.total_iterations));
+  s.set("nscd.mean_iterations", sim.total_steps_solved ? double(sim.total_iterations) / sim.total_steps_solved : 0.0);
+  s.set("nscd.max_iterations_seen", double(sim.max_iterations_seen));
+  s.set("nscd.max_penetration", sim.max_penetration);
+  s.set("nscd.max_contacts", double(sim.max_contacts));
+  auto e = energies(sim.engine);
+  s.set("final.ep", e.ep);
+  s.set("final.ek", e.ek());
+  s.set("state_hash", state_hash(sim.engine));
+}
+
+}  // namespace
+
+int run_deck(const Deck& deck, const RunOptions& opt) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  std::string dir = opt.out.empty() ? "out/" + deck.name : opt.out;
+  Output out(dir, rank == 0, opt.quiet);
+  out.write("deck.yaml", deck_to_yaml(deck));
+  std::istringstream banner(version_text());
+  for (std::string line; std::getline(banner, line);) out.log(line);
+  out.log("deck: " + deck.file + "  output: " + dir);
+  install_signal_handlers();
+  auto t0 = std::chrono::steady_clock::now();
+  int rc = 0;
+  const std::string kind = deck.text("scene/kind");
+  out.summary().set("deck", deck.file);
+  out.summary().set("scene", kind);
+  if (kind == "fluid") {
+    fluid::run_case(deck, out);
+  } else {
+    Simulation sim(deck, out);
+    try {
+      rc = kind == "bodies" ? run_bodies(sim, opt.restart) : run_column(sim, opt.restart);
+    } catch (const BlowUp& e) {
+      out.log(std::string("error: ") + e.what());
+      summarise_engine(sim);
+      out.summary().set("status", "blow-up");
+      out.flush();
+      return 1;
+    }
+    summarise_engine(sim);
+    if (rc == 3) out.summary().set("status", "interrupted");
+  }
+  double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.summary().set("wall_seconds", wall);
+  if (!out.summary().has("status")) out.summary().set("status", "done");
+  out.log("loop time " + std::to_string(wall) + " s");
+  out.flush();
+  if (rc == 0 && deck.flag("run/plot") && rank == 0) rc = run_plot(dir);
+  return rc;
+}
+
+int run_plot(const std::string& dir) {
+  std::string script = plot_script();
+  if (script.empty()) throw std::runtime_error("tools/talus_plot.py not found");
+  if (!std::filesystem::exists(dir + "/series.csv"))
+    throw DeckError("plot: " + dir + " has no series.csv (not a talus run folder)");
+  // Debian's matplotlib lives under /usr/bin/python3, which may not be first on PATH.
+  std::string py = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  std::string cmd = py + " '" + script + "' '" + dir + "'";
+  int rc = std::system(cmd.c_str());
+  return rc == 0 ? 0 : 1;
+}
+
+}  // namespace talus

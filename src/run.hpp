@@ -1,0 +1,31 @@
+#pragma once
+// Running decks: the scene kinds, plots and sweeps.
+#include <string>
+#include <vector>
+
+#include "deck.hpp"
+#include "io/output.hpp"
+
+namespace talus {
+
+struct RunOptions {
+  std::string deck;
+  std::string out;  // default out/<deck name>
+  std::vector<std::string> overrides;
+  bool restart = false;
+  bool quiet = false;
+};
+
+int run_deck(const Deck& deck, const RunOptions& opt);
+int run_plot(const std::string& dir);
+int run_sweep(const RunOptions& opt, const std::vector<std::string>& grids);
+
+class Simulation;
+// Scene kinds (scene/kind).
+int run_bodies(Simulation& sim, bool restart);
+int run_column(Simulation& sim, bool restart);
+namespace fluid {
+void run_case(const Deck& deck, Output& out);
+}
+
+}  // namespace talus

@@ -1,0 +1,174 @@
+// The step loop around the engine: series, snapshots, checkpoints, progress, signals.
+#include "simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "io/h5.hpp"
+#include "diagnostics.hpp"
+
+namespace talus {
+
+namespace {
+volatile std::sig_atomic_t g_signal = 0;
+void on_signal(int s) { g_signal = s; }
+double wall_now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+void install_signal_handlers() {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
+bool interrupted() { return g_signal != 0; }
+
+EngineSettings engine_settings(const Deck& deck) {
+  EngineSettings s;
+  auto g = deck.array("physics/gravity");
+  s.gx = g[0];
+  s.gy = g[1];
+  s.tol = deck.num("nscd/tol");
+  s.max_iterations = deck.integer("nscd/max_iterations");
+  s.solver = deck.text("nscd/solver");
+  s.relaxation = deck.num("nscd/jacobi_relaxation");
+  s.warm_start = deck.flag("nscd/warm_start");
+  s.alert = deck.num("nscd/alert");
+  s.substep_fraction = deck.num("nscd/substep_fraction");
+  s.max_substeps = deck.integer("nscd/max_substeps");
+  s.mu_grain = deck.num("physics/friction_grain");
+  s.mu_wall = deck.num("physics/friction_wall");
+  return s;
+}
+
+Simulation::Simulation(const Deck& d, Output& o)
+    : deck(d), out(o), engine(engine_settings(d)), dt(d.num("nscd/dt")) {
+  wall_start_ = wall_last_progress_ = wall_now();
+  base_columns_ = {"time",     "step",   "stage",   "ep",          "ekx",     "eky",     "ekr",
+                   "iterations", "error", "contacts", "colours", "penetration", "substeps"};
+}
+
+void Simulation::start() {
+  write_series_row();
+  next_snapshot_ = time;
+  if (deck.num("run/snapshot_every") > 0) {
+    snapshot();
+    next_snapshot_ = time + deck.num("run/snapshot_every");
+  }
+  next_checkpoint_ = time;
+}
+
+void Simulation::write_series_row() {
+  auto e = energies(engine);
+  std::vector<double> r{time,
+                        double(step),
+                        double(stage),
+                        e.ep,
+                        e.ekx,
+                        e.eky,
+                        e.ekr,
+                        double(last.total_iterations),
+                        last.nscd.error,
+                        double(last.nscd.contacts),
+                        double(last.nscd.colours),
+                        last.nscd.penetration,
+                        double(last.substeps)};
+  if (extra_values) {
+    auto x = extra_values();
+    r.insert(r.end(), x.begin(), x.end());
+  }
+  if (out.series().rows() == 0) {  // columns fixed at the first row
+    auto names = base_columns_;
+    names.insert(names.end(), extra_columns.begin(), extra_columns.end());
+    Series s;
+    s.columns(names);
+    out.series() = s;
+  }
+  out.series().row(r);
+}
+
+void Simulation::check_finite() {
+  auto v = engine.bodies.v;
+  int bad = 0;
+  Kokkos::parallel_reduce(
+      "Simulation::check_finite", range_t(0, engine.bodies.n),
+      KOKKOS_LAMBDA(int k, int& b) {
+        for (int c = 0; c < 3; ++c)
+          if (!(Kokkos::Experimental::fabs(v(k, c)) < 1e6)) b += 1;
+      },
+      bad);
+  if (bad > 0 || !(last.nscd.penetration < 10 * engine.r_min)) {
+    std::ostringstream os;
+    os << "numerical blow-up at t = " << time << " s (step " << step << ", stage " << stage_name << "): ";
+    if (bad) os << bad << " bodies with non-finite or huge velocity";
+    else os << "penetration " << last.nscd.penetration << " m exceeds 10 disk radii";
+    os << "; the last good checkpoint (if any) is " << out.path("checkpoint.h5")
+       << "; try a smaller nscd/dt or a tighter nscd/tol";
+    throw BlowUp(os.str());
+  }
+}
+
+void Simulation::progress(double t_end) {
+  double now = wall_now();
+  double every = deck.num("run/progress_every");
+  if (every <= 0 || now - wall_last_progress_ < every) return;
+  wall_last_progress_ = now;
+  double elapsed = now - wall_start_;
+  std::ostringstream os;
+  os.precision(4);
+  os << stage_name << "  t = " << time << " / " << t_end << " s  step " << step << "  contacts "
+     << last.nscd.contacts << "  iters " << last.total_iterations << "  wall " << int(elapsed) << " s";
+  out.log(os.str());
+}
+
+Simulation::Result Simulation::advance(double t_end, const std::function<bool()>& done) {
+  const int every = deck.integer("run/series_every");
+  const double snap_every = deck.num("run/snapshot_every");
+  const double ckpt_every = deck.num("run/checkpoint_every");
+  const double max_wall = deck.num("run/max_wall_time");
+  const int export_step = deck.integer("run/export_contact_step");
+  const long max_steps = deck.integer("run/max_steps");
+  while (time < t_end - 0.5 * dt) {
+    if (step + 1 == export_step && out.writer()) engine.export_path = out.path("contact_problem.h5");
+    last = engine.step(dt);
+    time += dt;
+    ++step;
+    total_iterations += last.total_iterations;
+    total_steps_solved += last.substeps;
+    max_iterations_seen = std::max(max_iterations_seen, last.nscd.iterations);
+    max_penetration = std::max(max_penetration, last.nscd.penetration);
+    max_contacts = std::max(max_contacts, last.nscd.contacts);
+    last_error = last.nscd.error;
+    if (step % every == 0) {
+      check_finite();
+      write_series_row();
+      if (done && done()) return Result::Condition;
+    }
+    if (snap_every > 0 && time >= next_snapshot_ - 1e-12) {
+      snapshot();
+      next_snapshot_ += snap_every * std::max(1.0, std::floor((time - next_snapshot_) / snap_every) + 1);
+    }
+    if (ckpt_every > 0 && time >= next_checkpoint_ + ckpt_every) {
+      check_finite();
+      checkpoint();
+      next_checkpoint_ = time;
+    }
+    ++steps_this_run_;
+    if (interrupted() || (max_wall > 0 && wall_now() - wall_start_ > max_wall) ||
+        (max_steps > 0 && steps_this_run_ >= max_steps)) {
+      check_finite();
+      checkpoint();
+      out.log("interrupted at t = " + std::to_string(time) + " s; checkpoint written to " +
+              out.path("checkpoint.h5") + " (resume with talus run DECK --restart)");
+      return Result::Interrupted;
+    }
+    progress(t_end);
+  }
+  return Result::Reached;
+}
+
+}  // namespace talus

@@ -1,0 +1,78 @@
+#pragma once
+// A running simulation: the engine plus time, series, snapshots, checkpoints,
+// progress lines, signals and blow-up checks. Scenes and stages drive it.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "deck.hpp"
+#include "engine.hpp"
+#include "io/output.hpp"
+
+namespace talus {
+
+EngineSettings engine_settings(const Deck& deck);
+
+// Raised when the state is no longer finite or grains fly apart: the run stops,
+// the last good checkpoint stays as it was.
+struct BlowUp : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Simulation {
+ public:
+  enum class Result { Reached, Condition, Interrupted };
+
+  Simulation(const Deck& deck, Output& out);
+
+  // Steps until time >= t_end or until done() (asked every series row) is true.
+  Result advance(double t_end, const std::function<bool()>& done = nullptr);
+
+  void start();                       // first series row and snapshot at the current time
+  void snapshot();                    // HDF5 + XDMF
+  void checkpoint();                  // out/checkpoint.h5, atomically
+  bool restore();                     // from out/checkpoint.h5; false if none
+  void write_series_row();
+
+  // Extra series columns (stages add front, height, fabric).
+  std::vector<std::string> extra_columns;
+  std::function<std::vector<double>()> extra_values;
+
+  const Deck& deck;
+  Output& out;
+  Engine engine;
+  double dt;
+  double time = 0;
+  long step = 0;
+  int stage = 0;  // index of the current stage (for restart)
+  std::string stage_name = "run";
+  std::vector<double> stage_marks;  // scalars stages keep across a restart
+
+  // Run totals for summary.json.
+  long total_iterations = 0;
+  long total_steps_solved = 0;
+  int max_iterations_seen = 0;
+  double max_penetration = 0;
+  int max_contacts = 0;
+  double last_error = 0;
+  StepStats last;
+
+ private:
+  void progress(double t_end);
+  void check_finite();
+  long steps_this_run_ = 0;
+  int snapshot_index_ = 0;
+  double next_snapshot_ = 0;
+  double next_checkpoint_ = 0;
+  double wall_start_;
+  double wall_last_progress_;
+  std::string xdmf_;
+  std::vector<std::string> base_columns_;
+  friend struct CheckpointIO;
+};
+
+// SIGINT / SIGTERM set this; advance() writes a checkpoint and returns Interrupted.
+void install_signal_handlers();
+bool interrupted();
+
+}  // namespace talus

@@ -1,0 +1,101 @@
+# Deck validation and command-line tests (label unit), all named deck_*.
+#
+# Every bad/*.yaml deck has exactly one fault and a line
+#   # expect: <regex>
+# which, after "deck <path>/bad/<name>.yaml: ", must match what `talus check`
+# prints; `talus check` must exit with code 2. Adding a bad deck is adding a file
+# (re-run cmake). No semicolons in an expect line (it is a CMake list otherwise):
+# write '.' for the ';' of "unknown key; did you mean".
+
+set(TALUS_DECKS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+# deck_cli_test(NAME [DECK d] [EXPECT_RC n] [REGEX r] [ABSENT path] [STDOUT_TO file] [ARGS ...])
+# Like talus_deck_test (tests/CMakeLists.txt) with the extra options of
+# tests/run_deck.cmake. @DECK@ and @OUT@ in ARGS/ABSENT/STDOUT_TO are replaced
+# by the deck and by this test's scratch folder.
+function(deck_cli_test name)
+  cmake_parse_arguments(T "" "DECK;EXPECT_RC;REGEX;ABSENT;STDOUT_TO" "ARGS" ${ARGN})
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> "-DDECK=${T_DECK}"
+                   "-DEXPECT_RC=${T_EXPECT_RC}" "-DREGEX=${T_REGEX}" "-DARGS=${T_ARGS}"
+                   "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/${name}" "-DABSENT=${T_ABSENT}"
+                   "-DSTDOUT_TO=${T_STDOUT_TO}" -P ${CMAKE_SOURCE_DIR}/tests/run_deck.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV}")
+endfunction()
+
+# 1. Every bad deck: `talus check` exits 2 and names the file and the key.
+file(GLOB TALUS_BAD_DECKS CONFIGURE_DEPENDS ${TALUS_DECKS_DIR}/bad/*.yaml)
+list(SORT TALUS_BAD_DECKS)
+foreach(deck IN LISTS TALUS_BAD_DECKS)
+  get_filename_component(name ${deck} NAME_WE)
+  file(STRINGS ${deck} expect REGEX "^# expect: " LIMIT_COUNT 1)
+  if(NOT expect)
+    message(FATAL_ERROR "tests/decks: ${deck} has no '# expect: <regex>' line")
+  endif()
+  string(REGEX REPLACE "^# expect: *" "" expect "${expect}")
+  string(STRIP "${expect}" expect)
+  talus_deck_test(deck_bad_${name} DECK ${deck} EXPECT_RC 2
+                  REGEX "deck [^ ]*/bad/${name}[.]yaml: ${expect}" LABELS unit)
+endforeach()
+
+# 2. Good decks pass.
+foreach(name minimal bodies)
+  talus_deck_test(deck_good_${name} DECK ${TALUS_DECKS_DIR}/good/${name}.yaml EXPECT_RC 0
+                  REGEX "deck [^ ]*/good/${name}[.]yaml: ok" LABELS unit)
+endforeach()
+
+# 3. `talus run` validates before it creates the output folder.
+deck_cli_test(deck_run_bad_deck_writes_nothing DECK ${TALUS_DECKS_DIR}/bad/negative_dt.yaml
+              EXPECT_RC 2 REGEX "key 'nscd/dt': value -0.0001 is out of range"
+              ABSENT @OUT@/run ARGS run @DECK@ --out @OUT@/run)
+deck_cli_test(deck_run_bad_set_writes_nothing DECK ${TALUS_DECKS_DIR}/good/minimal.yaml
+              EXPECT_RC 2 REGEX "key 'nscd/tolerance': unknown key"
+              ABSENT @OUT@/run ARGS run @DECK@ --out @OUT@/run --set nscd/tolerance=1e-6)
+
+# 4. --set overrides are validated like deck values.
+set(_good ${TALUS_DECKS_DIR}/good/minimal.yaml)
+macro(deck_set_test name rc regex)
+  talus_deck_test(deck_set_${name} DECK ${_good} EXPECT_RC ${rc} REGEX "${regex}" LABELS unit
+                  ARGS check @DECK@ ${ARGN})
+endmacro()
+deck_set_test(unknown_key 2 "key 'nscd/tolerance': unknown key. did you mean 'nscd/tol'[?]"
+              --set nscd/tolerance=1e-6)
+deck_set_test(unknown_section 2 "key 'output/dir': unknown key" --set output/dir=x)
+deck_set_test(misspelt_key 2 "key 'physics/gravty': unknown key. did you mean 'physics/gravity'[?]"
+              --set physics/gravty=[0,-9.81])
+deck_set_test(no_equals 2 "--set 'nscd/dt': expected key/path=value" --set nscd/dt)
+deck_set_test(section 2 "key 'nscd': cannot set a section" --set nscd=1)
+deck_set_test(bad_enum 2 "key 'nscd/solver': 'sor' is not one of: gauss_seidel, jacobi"
+              --set nscd/solver=sor)
+deck_set_test(out_of_range 2 "key 'nscd/dt': value -1 is out of range" --set nscd/dt=-1)
+deck_set_test(nan 2 "key 'nscd/dt': expected a finite number" --set nscd/dt=nan)
+deck_set_test(not_a_number 2 "key 'nscd/dt': expected a number" --set nscd/dt=fast)
+deck_set_test(integer_fraction 2 "key 'run/seed': expected an integer" --set run/seed=1.5)
+deck_set_test(bad_bool 2 "key 'run/plot': expected true or false" --set run/plot=maybe)
+deck_set_test(array_length 2 "key 'physics/gravity': expected 2 numbers, got 3"
+              --set physics/gravity=[0,-9.81,0])
+deck_set_test(array_garbage 2 "key 'physics/gravity': expected a list of numbers"
+              --set physics/gravity=[0,-9.81x])
+deck_set_test(body_missing_position 2 "key 'scene/bodies/b/position': is required"
+              --set scene/kind=bodies --set scene/bodies/b/radius=0.01)
+deck_set_test(valid 0 "minimal[.]yaml: ok" --set nscd/dt=2e-4 --set=nscd/solver=gauss_seidel
+              --set physics/gravity=[0,-9.81] --set run/plot=true)
+
+# 5. The schema printed by `talus defaults` is itself a valid deck.
+add_test(NAME deck_defaults_roundtrip
+         COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus>
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/deck_defaults_roundtrip
+                 -P ${TALUS_DECKS_DIR}/defaults_roundtrip.cmake)
+set_tests_properties(deck_defaults_roundtrip PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV}")
+
+# 6. Other command-line errors and --version.
+deck_cli_test(deck_missing_file EXPECT_RC 2
+              REGEX "deck [^ ]*/no_such_deck[.]yaml: cannot open the file"
+              ARGS check @OUT@/no_such_deck.yaml)
+deck_cli_test(deck_check_needs_deck EXPECT_RC 2 REGEX "check needs a deck file" ARGS check)
+deck_cli_test(deck_unknown_command EXPECT_RC 2 REGEX "unknown command 'frobnicate'" ARGS frobnicate)
+deck_cli_test(deck_unknown_option EXPECT_RC 2 REGEX "unknown option --bogus"
+              DECK ${_good} ARGS check @DECK@ --bogus)
+deck_cli_test(deck_version EXPECT_RC 0 REGEX "execution space: .*MPI ranks: 1" ARGS --version)
+deck_cli_test(deck_version_threads EXPECT_RC 0 REGEX "execution space: [^,]*, concurrency 2[^0-9]"
+              ARGS --kokkos-threads=2 --version)

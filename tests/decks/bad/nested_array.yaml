@@ -1,0 +1,5 @@
+# fault: a 2D array where a list of numbers is expected
+# expect: key 'physics/gravity': expected a list of numbers
+talus:
+  physics:
+    gravity: [[0.0, -9.81]]

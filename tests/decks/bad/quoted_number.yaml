@@ -1,0 +1,5 @@
+# fault: wrong type: a quoted number is a string in YAML
+# expect: key 'physics/density': expected a number
+talus:
+  physics:
+    density: '2500.0'

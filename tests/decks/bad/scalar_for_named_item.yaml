@@ -1,0 +1,7 @@
+# fault: a named body given as a scalar instead of a section
+# expect: key 'scene/bodies/b': expected a section
+talus:
+  scene:
+    kind: bodies
+    bodies:
+      b: 3

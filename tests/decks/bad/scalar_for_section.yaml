@@ -1,0 +1,4 @@
+# fault: a scalar where a section is expected
+# expect: key 'nscd': expected a section
+talus:
+  nscd: 1.0e-4

@@ -1,0 +1,5 @@
+# fault: wrong type: a word that is not a boolean
+# expect: key 'run/plot': expected a boolean
+talus:
+  run:
+    plot: maybe

@@ -1,0 +1,5 @@
+# fault: a tab in the indentation
+# expect: not a valid YAML deck
+talus:
+  nscd:
+	dt: 1.0e-4

@@ -1,0 +1,8 @@
+# fault: required key missing in a named wall: scene/walls/floor/b
+# expect: key 'scene/walls/floor/b': is required
+talus:
+  scene:
+    kind: bodies
+    walls:
+      floor:
+        a: [-1.0, 0.0]

@@ -1,0 +1,17 @@
+# A tiny dry column (about 60 grains) for determinism and restart tests.
+talus:
+  run:
+    seed: 3
+    series_every: 20
+    snapshot_every: 0.0
+    progress_every: 0.0
+  nscd:
+    dt: 2.0e-4
+  column:
+    width: 0.03
+    aspect_ratio: 1.0
+    settle_max_time: 0.3
+    settle_ke: 1.0e-4
+    rest_ke: 1.0e-4
+    max_time: 0.4
+    reuse_sample: false

@@ -1,0 +1,17 @@
+# Runs DECK with 1 and 2 threads; the final states must be identical bit for bit.
+foreach(t 1 2)
+  execute_process(COMMAND ${TALUS} run ${DECK} --out ${OUT}_t${t} --quiet --kokkos-threads=${t}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "run with ${t} threads failed (${rc}): ${o}${e}")
+  endif()
+  file(READ ${OUT}_t${t}/summary.json s)
+  string(REGEX MATCH "\"state_hash\": \"([0-9a-f]+)\"" m "${s}")
+  set(hash_${t} ${CMAKE_MATCH_1})
+  string(REGEX MATCH "\"steps\": ([0-9]+)" m "${s}")
+  set(steps_${t} ${CMAKE_MATCH_1})
+endforeach()
+message(STATUS "1 thread: ${hash_1} after ${steps_1} steps; 2 threads: ${hash_2} after ${steps_2} steps")
+if(NOT hash_1 OR NOT hash_1 STREQUAL hash_2 OR NOT steps_1 STREQUAL steps_2)
+  message(FATAL_ERROR "trajectories differ between 1 and 2 threads")
+endif()

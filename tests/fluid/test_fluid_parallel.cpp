@@ -1,0 +1,59 @@
+// The same problem on all ranks of MPI_COMM_WORLD and on each rank alone gives the same
+// answer to solver tolerance (node ids do not depend on the number of ranks).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "fluid/fluid_case.hpp"
+#include "fluid_cases.hpp"
+
+using namespace talus::fluid;
+
+namespace {
+
+double max_difference(const std::vector<double>& a, const std::vector<double>& b, int comp) {
+  double d = 0;
+  for (size_t i = comp; i < a.size(); i += 3) d = std::max(d, std::abs(a[i] - b[i]));
+  return d;
+}
+
+void compare(const FluidConfig& c, double tol) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  FluidSolver world(c, MPI_COMM_WORLD);
+  auto st = world.solve_steady();
+  EXPECT_TRUE(st.converged);
+  FluidSolver alone(c, MPI_COMM_SELF);
+  auto st1 = alone.solve_steady();
+  EXPECT_TRUE(st1.converged);
+  const auto a = world.gather_solution(), b = alone.gather_solution();
+  ASSERT_EQ(a.size(), b.size());
+  const double du = std::max(max_difference(a, b, 0), max_difference(a, b, 1));
+  const double dp = max_difference(a, b, 2);
+  if (rank == 0)
+    std::printf("[ fluid    ] %s on %d ranks vs 1: max |du| %.2e, max |dp| %.2e (%d vs %d its, "
+                "%d vs %d linear)\n",
+                c.case_name.c_str(), size, du, dp, st.iterations, st1.iterations,
+                st.linear_iterations, st1.linear_iterations);
+  EXPECT_LT(du, tol);
+  EXPECT_LT(dp, tol);
+}
+
+}  // namespace
+
+TEST(FluidParallel, CavityDirectSolverSameOnAllRankCounts) {
+  compare(cases::cavity(24, 100, "klu2"), 1e-8);
+}
+
+TEST(FluidParallel, CavityKrylovSameOnAllRankCounts) {
+  FluidConfig c = cases::cavity(24, 100, "belos");
+  c.preconditioner = "SCHWARZ";
+  c.belos.set("Convergence Tolerance", 1e-11);
+  compare(c, 1e-7);
+}
+
+TEST(FluidParallel, ChannelWithPressureBoundarySameOnAllRankCounts) {
+  compare(cases::poiseuille(6, "belos"), 1e-8);
+}

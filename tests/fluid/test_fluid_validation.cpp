@@ -1,0 +1,126 @@
+// Validation of the fluid solver against analytic solutions and published benchmarks
+// (references and tolerances: shared/design/benchmarks.md, issue 5).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "fluid/fluid_case.hpp"
+#include "fluid_cases.hpp"
+
+using namespace talus::fluid;
+
+namespace {
+
+int world_rank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+
+void report(const char* what, const NonlinearStats& st) {
+  if (world_rank() == 0)
+    std::printf("[ fluid    ] %s: %d nonlinear its, %d linear its, |R| %.2e -> %.2e, assembly %.3f s, "
+                "solve %.3f s\n",
+                what, st.iterations, st.linear_iterations, st.residual0, st.residual,
+                st.assembly_seconds, st.solve_seconds);
+}
+
+double poiseuille_error(FluidSolver& s) {
+  const auto sol = s.gather_solution();
+  double err = 0;
+  for (long long n = 0; n < s.mesh().num_nodes(); ++n) {
+    const double y = s.mesh().x[2 * n + 1];
+    err = std::max({err, std::abs(sol[3 * n] - y * (1 - y)), std::abs(sol[3 * n + 1])});
+  }
+  return err / 0.25;
+}
+
+}  // namespace
+
+// Pressure-driven plane Poiseuille flow, G = 2, mu = 1: u = y (1 - y), u_max = 0.25.
+TEST(FluidValidation, PoiseuilleIsNodallyExact) {
+  for (const char* solver : {"klu2", "belos"}) {
+    FluidSolver s(cases::poiseuille(8, solver), MPI_COMM_WORLD);
+    auto st = s.solve_steady();
+    report(solver, st);
+    EXPECT_TRUE(st.converged);
+    const double err = poiseuille_error(s);
+    if (world_rank() == 0) std::printf("[ fluid    ] Poiseuille %s: max nodal error / u_max = %.3e\n", solver, err);
+    EXPECT_LT(err, 1e-8) << solver;
+  }
+}
+
+// Closed box, gravity, porosity 0.6 + 0.3 sin(2 pi x) cos(2 pi y), phase pressure form:
+// the fluid stays at rest and the pressure is hydrostatic to solver tolerance.
+TEST(FluidValidation, RestWithNonUniformPorosityStaysHydrostatic) {
+  FluidConfig c = cases::rest(12);
+  FluidSolver s(c, MPI_COMM_WORLD);
+  s.set_porosity([](double x, double y) {
+    return 0.6 + 0.3 * std::sin(2 * M_PI * x) * std::cos(2 * M_PI * y);
+  });
+  for (int k = 0; k < 3; ++k) report("rest step", s.step(c.dt));
+  auto e = rest_errors(s);
+  if (world_rank() == 0)
+    std::printf("[ fluid    ] rest: max |v| %.3e m/s, max |p - p_hydro| %.3e Pa\n", e.max_velocity,
+                e.max_pressure_error);
+  EXPECT_LT(e.max_velocity, 1e-10);
+  EXPECT_LT(e.max_pressure_error, 1e-6 * 1000 * 9.81);
+}
+
+// Ghia, Ghia & Shin (1982), Re = 100: both centre-line profiles within 2 % of the lid speed.
+TEST(FluidValidation, CavityRe100MatchesGhia) {
+  FluidSolver s(cases::cavity(64, 100), MPI_COMM_WORLD);
+  auto st = s.solve_steady();
+  report("cavity Re 100", st);
+  ASSERT_TRUE(st.converged);
+  auto e = ghia_errors(s, 100);
+  if (world_rank() == 0) std::printf("[ fluid    ] cavity Re 100: max error u %.4f v %.4f\n", e.u, e.v);
+  EXPECT_LT(e.u, 0.02);
+  EXPECT_LT(e.v, 0.02);
+}
+
+// Kovasznay flow, Re = 40, on 4 structured meshes (h halves): L2 velocity rate ~2,
+// pressure rate >= 1.
+TEST(FluidValidation, KovasznayConvergesAtExpectedRates) {
+  const int ns[4] = {4, 8, 16, 32};
+  KovasznayErrors e[4];
+  for (int k = 0; k < 4; ++k) {
+    FluidSolver s(cases::kovasznay(ns[k]), MPI_COMM_WORLD);
+    auto st = s.solve_steady();
+    report("kovasznay", st);
+    ASSERT_TRUE(st.converged);
+    e[k] = kovasznay_errors(s, 40.0);
+    if (world_rank() == 0)
+      std::printf("[ fluid    ] Kovasznay h = 1/%d: |u|_L2 %.3e |u|_H1 %.3e |p|_L2 %.3e\n", 2 * ns[k],
+                  e[k].u_l2, e[k].u_h1, e[k].p_l2);
+  }
+  for (int k = 1; k < 4; ++k) {
+    const double ru = std::log2(e[k - 1].u_l2 / e[k].u_l2), rh = std::log2(e[k - 1].u_h1 / e[k].u_h1);
+    const double rp = std::log2(e[k - 1].p_l2 / e[k].p_l2);
+    if (world_rank() == 0)
+      std::printf("[ fluid    ] Kovasznay rates: u_L2 %.2f u_H1 %.2f p_L2 %.2f\n", ru, rh, rp);
+    if (k == 3) {
+      EXPECT_GT(ru, 1.8);
+      EXPECT_GT(rh, 0.9);
+      EXPECT_GT(rp, 1.0);
+    }
+  }
+}
+
+// Schafer & Turek (1996) 2D-1, Re = 20: C_D in [5.57, 5.59], C_L in [0.0104, 0.0110].
+TEST(FluidValidation, SchaferTurek2D1DragAndLift) {
+  FluidConfig c = cases::cylinder(0.0025, 0.02);
+  FluidSolver s(c, MPI_COMM_WORLD);
+  auto st = s.solve_steady();
+  report("cylinder", st);
+  ASSERT_TRUE(st.converged);
+  auto cf = cylinder_coefficients(s, 0.2, 0.1, c.mesh.cylinder_center, c.mesh.cylinder_radius);
+  if (world_rank() == 0)
+    std::printf("[ fluid    ] Schafer-Turek 2D-1 (%lld nodes): C_D %.5f C_L %.5f dp %.5f\n",
+                s.mesh().num_nodes(), cf.cd, cf.cl, cf.dp);
+  EXPECT_GE(cf.cd, 5.57);
+  EXPECT_LE(cf.cd, 5.59);
+  EXPECT_GE(cf.cl, 0.0104);
+  EXPECT_LE(cf.cl, 0.0110);
+}

@@ -1,0 +1,53 @@
+// Deck validation: defaults, overrides, errors that name the key.
+#include <gtest/gtest.h>
+
+#include "deck.hpp"
+
+namespace talus {
+namespace {
+
+TEST(Deck, DefaultsAreFilledAndOverridesApply) {
+  auto d = load_deck_text("talus:\n  nscd:\n    dt: 2.0e-4\n", "mem.yaml", {"column/aspect_ratio=4"});
+  EXPECT_DOUBLE_EQ(d.num("nscd/dt"), 2e-4);
+  EXPECT_DOUBLE_EQ(d.num("nscd/tol"), 1e-6);
+  EXPECT_DOUBLE_EQ(d.num("column/aspect_ratio"), 4.0);
+  EXPECT_EQ(d.text("nscd/solver"), "gauss_seidel");
+  EXPECT_FALSE(d.has("fluid"));  // optional sections stay absent
+  auto g = d.array("physics/gravity");
+  ASSERT_EQ(g.size(), 2u);
+  EXPECT_DOUBLE_EQ(g[1], -9.81);
+}
+
+TEST(Deck, IntegerWhereANumberIsExpectedIsAccepted) {
+  auto d = load_deck_text("talus:\n  column:\n    aspect_ratio: 2\n", "mem.yaml");
+  EXPECT_DOUBLE_EQ(d.num("column/aspect_ratio"), 2.0);
+}
+
+void expect_error(const std::string& yaml, const std::string& needle) {
+  try {
+    load_deck_text(yaml, "bad.yaml");
+    FAIL() << "accepted: " << yaml;
+  } catch (const DeckError& e) {
+    std::string m = e.what();
+    EXPECT_NE(m.find("bad.yaml"), std::string::npos) << m;
+    EXPECT_NE(m.find(needle), std::string::npos) << m;
+  }
+}
+
+TEST(Deck, ErrorsNameTheFileAndTheKey) {
+  expect_error("talus:\n  nscd:\n    tolerance: 1.0e-6\n", "did you mean 'nscd/tol'");
+  expect_error("talus:\n  nscd:\n    dt: -1.0\n", "nscd/dt");
+  expect_error("talus:\n  nscd:\n    solver: sor\n", "nscd/solver");
+  expect_error("talus:\n  physics:\n    gravity: [0.0, -9.81, 0.0]\n", "physics/gravity");
+  expect_error("talus:\n  scene:\n    kind: bodies\n    bodies:\n      b:\n        radius: 0.01\n",
+               "scene/bodies/b/position");
+  expect_error("talus:\n  run:\n    seed: 1.5\n", "run/seed");
+}
+
+TEST(Deck, DefaultsTextIsAValidDeck) {
+  auto d = load_deck_text(schema_to_yaml(), "defaults.yaml");
+  EXPECT_DOUBLE_EQ(d.num("column/width"), 0.29);
+}
+
+}  // namespace
+}  // namespace talus

@@ -1,0 +1,105 @@
+// Unit tests of the kernels: local solve, detection against brute force, colouring.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "helpers.hpp"
+#include "kernels/detect.hpp"
+#include "kernels/nscd.hpp"
+
+namespace talus {
+namespace {
+
+TEST(LocalSolve, SeparatingStickingSliding) {
+  double rn, rt;
+  local_solve(2, 0, 0, 3, 0.5, 1.0, 0.5, rn, rt);  // moving apart: no impulse
+  EXPECT_EQ(rn, 0);
+  EXPECT_EQ(rt, 0);
+  local_solve(2, 0, 0, 3, -1.0, 0.3, 0.5, rn, rt);  // stick: U = 0
+  EXPECT_NEAR(2 * rn, 1.0, 1e-15);
+  EXPECT_NEAR(3 * rt, -0.3, 1e-15);
+  local_solve(2, 0, 0, 3, -1.0, 3.0, 0.5, rn, rt);  // slide: |Rt| = mu Rn, opposite to U_t
+  EXPECT_NEAR(rn, 0.5, 1e-15);
+  EXPECT_NEAR(rt, -0.25, 1e-15);
+  EXPECT_GT(3.0 + 3 * rt, 0);  // still sliding forward
+}
+
+TEST(LocalSolve, CoupledDelassusSatisfiesTheLaw) {
+  // Random symmetric positive definite W and free velocities: check the law holds.
+  unsigned long long s = 99;
+  auto rnd = [&]() {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    return double(s >> 11) * 0x1.0p-53 - 0.5;
+  };
+  for (int trial = 0; trial < 2000; ++trial) {
+    double a = 1 + rnd(), b = 0.3 * rnd(), c = 1 + rnd();
+    double wnn = a * a + b * b, wnt = b * (a + c), wtt = c * c + b * b;
+    double xin = rnd(), xit = 2 * rnd(), mu = 0.1 + std::fabs(rnd());
+    double rn, rt;
+    local_solve(wnn, wnt, wnt, wtt, xin, xit, mu, rn, rt);
+    double un = xin + wnn * rn + wnt * rt, ut = xit + wnt * rn + wtt * rt;
+    EXPECT_GE(rn, 0);
+    EXPECT_GE(un, -1e-12);
+    EXPECT_NEAR(un * rn, 0, 1e-12);
+    EXPECT_LE(std::fabs(rt), mu * rn + 1e-12);
+    if (std::fabs(ut) > 1e-10) EXPECT_NEAR(rt, -mu * rn * (ut > 0 ? 1 : -1), 1e-10) << trial;
+  }
+}
+
+TEST(Detect, MatchesBruteForceAndIsSorted) {
+  unsigned long long s = 7;
+  auto rnd = [&]() {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    return double(s >> 11) * 0x1.0p-53;
+  };
+  std::vector<BodySpec> b;
+  for (int i = 0; i < 400; ++i) b.push_back(test::line(rnd() * 0.2, rnd() * 0.2, 1 + i % 3, 0.004 + 0.002 * rnd(), 6.3 * rnd()));
+  Engine e(test::settings(0, -9.81, 0.9, 0.3));
+  std::vector<SegmentSpec> walls{{0, 0, 0.2, 0, 1, false}, {0, 0, 0, 0.2, 1, false}};
+  e.build(b, walls);
+  Detector det;
+  Contacts c;
+  const double alert = 0.001;
+  det.run(e.bodies, e.disks, e.segments, e.materials, alert, c);
+  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.disks.x);
+  auto r = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.disks.radius);
+  auto body = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.disks.body);
+  std::vector<long long> expect;
+  const long long stride = e.disks.n + 2;
+  for (int i = 0; i < e.disks.n; ++i) {
+    for (int j = i + 1; j < e.disks.n; ++j)
+      if (body(i) != body(j) && std::hypot(x(j, 0) - x(i, 0), x(j, 1) - x(i, 1)) - r(i) - r(j) < alert)
+        expect.push_back(i * stride + j);
+    if (x(i, 1) - r(i) < alert && x(i, 0) >= 0 && x(i, 0) <= 0.2) expect.push_back(i * stride + e.disks.n);
+    if (x(i, 0) - r(i) < alert && x(i, 1) >= 0 && x(i, 1) <= 0.2) expect.push_back(i * stride + e.disks.n + 1);
+  }
+  auto key = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.key);
+  ASSERT_EQ(c.n, int(expect.size()));
+  for (int k = 0; k < c.n; ++k) EXPECT_EQ(key(k), expect[k]) << k;
+}
+
+TEST(Colour, NoTwoContactsOfOneColourShareAMovableBody) {
+  std::vector<BodySpec> b;
+  for (int i = 0; i < 30; ++i)
+    for (int j = 0; j < 10; ++j) b.push_back(test::line(0.0205 * i, 0.0205 * j + 0.01, 1, 0.01));
+  Engine e(test::settings(0, -9.81, 0.9, 0.3));
+  e.build(b, {{-1, 0, 1, 0, 1, false}});
+  Detector det;
+  Contacts c;
+  det.run(e.bodies, e.disks, e.segments, e.materials, 0.002, c);
+  Incidence inc;
+  inc.build(e.bodies.n, c);
+  Colouring col;
+  col.run(e.bodies, c, inc);
+  ASSERT_GT(c.n, 500);
+  EXPECT_LE(col.ncolours, 12);
+  auto colour = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.colour);
+  auto cb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.body);
+  std::vector<std::vector<int>> seen(col.ncolours, std::vector<int>(e.bodies.n, 0));
+  for (int k = 0; k < c.n; ++k)
+    for (int side = 0; side < 2; ++side)
+      if (cb(k, side) >= 0) EXPECT_EQ(seen[colour(k)][cb(k, side)]++, 0) << "contact " << k;
+}
+
+}  // namespace
+}  // namespace talus
