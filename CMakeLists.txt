@@ -42,7 +42,7 @@ target_include_directories(talus_core SYSTEM PUBLIC ${Trilinos_INCLUDE_DIRS} ${T
 target_link_libraries(talus_core PUBLIC ${Trilinos_LIBRARIES} ${Trilinos_TPL_LIBRARIES} Kokkos::kokkos
                       MPI::MPI_CXX ${HDF5_C_LIBRARIES} ${GMSH_LIBRARY})
 target_compile_options(talus_core PRIVATE ${TALUS_WARNINGS})
-target_compile_definitions(talus_core PUBLIC TALUS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(talus_core PUBLIC TALUS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 
 add_executable(talus src/main.cpp)
 target_link_libraries(talus PRIVATE talus_core)

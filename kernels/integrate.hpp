@@ -13,7 +13,8 @@ KOKKOS_INLINE_FUNCTION double cross(double ax, double ay, double bx, double by) 
 // World position of every disk from its body's pose.
 inline void refresh_disks(const Bodies& b, const Disks& d) {
   auto q = b.q;
-  auto body = d.body, off = d.offset, x = d.x;
+  auto body = d.body;
+  auto off = d.offset, x = d.x;
   Kokkos::parallel_for("Integrate::refresh_disks", range_t(0, d.n), KOKKOS_LAMBDA(int i) {
     int k = body(i);
     double c = Kokkos::Experimental::cos(q(k, 2)), s = Kokkos::Experimental::sin(q(k, 2));
@@ -26,7 +27,8 @@ inline void refresh_disks(const Bodies& b, const Disks& d) {
 inline void sum_disk_forces(const Bodies& b, const Disks& d) {
   auto q = b.q, force = b.force;
   auto begin = b.disk_begin;
-  auto x = d.x, f = d.force;
+  auto x = d.x;
+  auto f = d.force;
   Kokkos::parallel_for("Integrate::sum_disk_forces", range_t(0, b.n), KOKKOS_LAMBDA(int k) {
     double fx = 0, fy = 0, t = 0;
     for (int i = begin(k); i < begin(k + 1); ++i) {

@@ -297,14 +297,14 @@ KeySpec& Schema::integer(const std::string& p, int def, const std::string& doc, 
   return add({p, KeyType::Int, std::to_string(def), doc, double(lo), double(hi), {}, -1, false});
 }
 KeySpec& Schema::flag(const std::string& p, bool def, const std::string& doc) {
-  return add({p, KeyType::Bool, def ? "true" : "false", doc});
+  return add({p, KeyType::Bool, def ? "true" : "false", doc, -HUGE_VAL, HUGE_VAL, {}, -1, false});
 }
 KeySpec& Schema::text(const std::string& p, const std::string& def, const std::string& doc,
                       std::vector<std::string> choices) {
-  return add({p, KeyType::String, def, doc, -HUGE_VAL, HUGE_VAL, std::move(choices)});
+  return add({p, KeyType::String, def, doc, -HUGE_VAL, HUGE_VAL, std::move(choices), -1, false});
 }
 KeySpec& Schema::array(const std::string& p, const std::string& def, const std::string& doc, int length) {
-  return add({p, KeyType::Array, def, doc, -HUGE_VAL, HUGE_VAL, {}, length});
+  return add({p, KeyType::Array, def, doc, -HUGE_VAL, HUGE_VAL, {}, length, false});
 }
 KeySpec& Schema::section(const std::string& p, const std::string& doc, bool optional) {
   return add({p, KeyType::List, "", doc, -HUGE_VAL, HUGE_VAL, {}, -1, optional});

@@ -209,7 +209,7 @@ def plot_vs_a(t, col, split, ylabel, title, fname, outdir, fits_out, key):
         ym = np.array([g[k][0] for k in ks])
         ys = np.array([g[k][1] for k in ks])
         ax.errorbar(am, ym, yerr=ys, fmt=MARKERS[imm], color=COLOURS[imm], mfc="white", ms=6,
-                    capsize=3, lw=1, label=f"{LABELS[imm]} (mean ± std over seeds)")
+                    capsize=3, lw=1, label=f"{LABELS[imm]}")
         fits = piecewise_fits(am, ym, split)
         fits_out[key][LABELS[imm]] = fits
         for branch, ls in (("short", "-"), ("tall", "--")):
@@ -219,10 +219,11 @@ def plot_vs_a(t, col, split, ylabel, title, fname, outdir, fits_out, key):
             lo, hi = f["x_range"]
             xx = np.geomspace(lo / 1.3, hi * 1.3, 50)
             se = f["exponent_se"]
-            se_txt = f" ± {se:.2g}" if se is not None else ""
+            se_txt = f" (± {se:.3f})" if se is not None else ""
+            rng = rf"$a < {split:g}$" if branch == "short" else rf"$a \geq {split:g}$"
             ax.plot(xx, f["prefactor"] * xx ** f["exponent"], ls=ls, color=COLOURS[imm], lw=1.2,
                     alpha=0.8,
-                    label=rf"{branch}: {f['prefactor']:.3g} $a^{{{f['exponent']:.3f}{se_txt}}}$")
+                    label=rf"  fit {rng}: ${f['prefactor']:.3g}\,a^{{{f['exponent']:.3f}}}${se_txt}")
     if not have_any:
         plt.close(fig)
         return None
@@ -231,15 +232,38 @@ def plot_vs_a(t, col, split, ylabel, title, fname, outdir, fits_out, key):
             fontsize=9)
     ax.set_xscale("log")
     ax.set_yscale("log")
+    nice_log_axis(ax.xaxis)
+    nice_log_axis(ax.yaxis)
     ax.set_xlabel(r"column aspect ratio $a = H_0/L_0$")
     ax.set_ylabel(ylabel)
-    ax.set_title(title)
+    ax.set_title(title + " (mean ± std over seeds)")
     ax.legend(fontsize=8, loc="best")
     fig.tight_layout()
     path = os.path.join(outdir, fname)
     fig.savefig(path, dpi=DPI, bbox_inches="tight")
     plt.close(fig)
     return path
+
+
+def nice_log_axis(axis):
+    """Plain-number labels on a log axis, with 2 and 5 minor labels when it spans few decades."""
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+
+    def fmt(v, _pos=None):
+        if v <= 0:
+            return ""
+        return f"{v:g}"
+
+    axis.axes.autoscale_view()
+    lo, hi = axis.get_view_interval()
+    decades = math.log10(hi / lo) if lo > 0 and hi > lo else 10
+    axis.set_major_locator(LogLocator(base=10))
+    axis.set_major_formatter(FuncFormatter(fmt))
+    if decades <= 2.5:
+        axis.set_minor_locator(LogLocator(base=10, subs=(2.0, 5.0)))
+        axis.set_minor_formatter(FuncFormatter(fmt))
+    else:
+        axis.set_minor_formatter(NullFormatter())
 
 
 def plot_times(t, outdir):
@@ -263,6 +287,7 @@ def plot_times(t, outdir):
                         color=COLOURS[imm], mfc=COLOURS[imm] if filled else "white", ms=6, capsize=3,
                         lw=0.8, label=rf"{LABELS[imm]}, ${'t_f' if filled else 't_r'}/\tau$")
     ax.set_xscale("log")
+    nice_log_axis(ax.xaxis)
     ax.set_xlabel(r"column aspect ratio $a = H_0/L_0$")
     ax.set_ylabel(r"dimensionless time $t/\tau$")
     ax.set_title("Runout time $t_r$ (open) and final time $t_f$ (filled)")
@@ -339,7 +364,7 @@ def plot_scaling(t, outdir, fits_out, rho, rho_f, porosity, split):
         lo, hi = f["x_range"]
         xx = np.geomspace(lo / 1.3, hi * 1.3, 50)
         se = f["exponent_se"]
-        se_txt = f" ± {se:.2g}" if se is not None else ""
+        se_txt = f" ± {se:.3f}" if se is not None else ""
         ax.plot(xx, f["prefactor"] * xx ** f["exponent"], color="k", lw=1.2,
                 label=f"fit: slope {f['exponent']:.3f}{se_txt}")
         # guide of slope 1 through the geometric centre of the data
@@ -348,6 +373,8 @@ def plot_scaling(t, outdir, fits_out, rho, rho_f, porosity, split):
         ax.plot(xx, yc * xx / xc, color="0.5", ls="--", lw=1, label="slope 1")
     ax.set_xscale("log")
     ax.set_yscale("log")
+    nice_log_axis(ax.xaxis)
+    nice_log_axis(ax.yaxis)
     ax.set_xlabel(r"$\frac{1}{L_0}\,\frac{\rho}{\rho-\rho_f}\,\sqrt{E_k^{fr}}$  (kg$^{1/2}$ s$^{-1}$ m$^{-1/2}$)")
     ax.set_ylabel(r"runout $(L_f - L_0)/L_0$")
     ax.set_title(r"Runout scaling, eq. (12): $E_k^{fr} = M\,U_{fr}^2/2$")

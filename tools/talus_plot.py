@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Figures of one talus run.
 
-Usage: talus_plot.py DIR [--quiet]
+Usage: talus_plot.py DIR [--quiet] [--strict]
 
 Reads DIR/series.csv, DIR/summary.json and DIR/snapshots/grains_NNNNNN.h5 and
 writes PNG figures into DIR/figures/:
@@ -140,6 +140,25 @@ def snapshot_time(path):
         return None
 
 
+def xdmf_times(path):
+    """file name -> time, from the temporal collection written by talus (empty if absent)."""
+    out = {}
+    try:
+        with open(path) as f:
+            text = f.read()
+    except OSError:
+        return out
+    for block in re.findall(r"<Grid\b[^>]*GridType=\"Uniform\"[^>]*>(.*?)</Grid>", text, flags=re.S):
+        tm = re.search(r'<Time\s+Value="([^"]+)"', block)
+        fm = re.search(r">\s*([^<>:\s]+\.h5):/", block)
+        if tm and fm:
+            try:
+                out[os.path.basename(fm.group(1))] = float(tm.group(1))
+            except ValueError:
+                pass
+    return out
+
+
 def read_snapshot(path, what):
     """Datasets named in `what` (e.g. 'disks/xyz') -> dict, missing ones absent."""
     import h5py
@@ -208,11 +227,17 @@ class Run:
         return [self.s[c][self.collapse] for c in cols]
 
     def snapshots(self):
-        """[(time, path)] of all readable snapshots, sorted by time."""
+        """[(time, path)] of all readable snapshots, sorted by time.
+
+        Times come from snapshots/grains.xdmf when it lists the file (cheap: no HDF5 open),
+        else from the 'time' attribute of the file."""
         if self._snaps is None:
+            listed = xdmf_times(os.path.join(self.dir, "snapshots", "grains.xdmf"))
             snaps = []
             for p in snapshot_files(self.dir):
-                t = snapshot_time(p)
+                t = listed.get(os.path.basename(p))
+                if t is None:
+                    t = snapshot_time(p)
                 if t is not None:
                     snaps.append((t, p))
             snaps.sort()
@@ -223,7 +248,7 @@ class Run:
         snaps = self.snapshots()
         if self.collapse is None or self.t_release is None:
             return []
-        eps = 1e-9 * max(1.0, abs(self.t_release))
+        eps = max(1e-9, 1e-5 * abs(self.t_release))  # xdmf times have 6 significant digits
         return [sp for sp in snaps if sp[0] >= self.t_release - eps]
 
     def save(self, fig, name):
@@ -494,12 +519,13 @@ def draw_disks(ax, xy, r, c, norm, cmap):
         coll.set_array(c)
         ax.add_collection(coll)
         return coll
-    # many disks: scatter with marker area from the radius in data units (approximate)
+    # many disks: scatter with marker area from the radius in data units (approximate:
+    # exact for the layout at this point, which the caller has already fixed)
     fig = ax.figure
     fig.canvas.draw()
-    bbox = ax.get_window_extent()
-    x0, x1 = ax.get_xlim()
-    pts_per_m = bbox.width / (x1 - x0) * 72.0 / fig.dpi
+    p0 = ax.transData.transform((0.0, 0.0))
+    p1 = ax.transData.transform((1.0, 0.0))
+    pts_per_m = abs(p1[0] - p0[0]) * 72.0 / fig.dpi
     s = (2 * r * pts_per_m) ** 2
     return ax.scatter(xy[:, 0], xy[:, 1], s=s, c=c, cmap=cmap, norm=norm, linewidths=0)
 
@@ -536,28 +562,35 @@ def fig_grains(run, nframes=4):
     cmap = plt.get_cmap("viridis")
     W, H = xmax - xmin, ymax - ymin
     aspect = H / W if W > 0 else 1.0
-    width = 8.0 if aspect < 1.2 else 5.0
-    height = min(max(width * aspect, 2.2), 9.0)
+    if aspect < 1.0:
+        width, height = 8.0, min(max(8.0 * aspect, 2.2), 8.0)
+    else:
+        height = 6.5
+        width = min(max(height / aspect, 3.0), 10.0)
     out = []
     for i, f in enumerate(frames):
         fig, ax = plt.subplots(figsize=(width + 1.2, height + 0.8))
         ax.set_xlim(xmin, xmax)
         ax.set_ylim(ymin, ymax)
-        ax.set_aspect("equal", adjustable="box")
+        ax.set_aspect("equal", adjustable="datalim")  # keeps the colour bar against the axes
         ax.grid(False)
-        xy = f["disks/xyz"][:, :2]
-        coll = draw_disks(ax, xy, f["disks/radius"], f["disks/speed"], norm, cmap)
         if run.collapse is not None:
             ax.axvline(0, color="0.2", lw=2)
             ax.axhline(0, color="0.2", lw=2)
             if run.L0 and run.H0:
-                ax.plot([0, run.L0, run.L0], [run.H0, run.H0, 0], color="0.5", ls="--", lw=0.8)
-        cb = fig.colorbar(coll, ax=ax, fraction=0.04, pad=0.02)
+                ax.plot([0, run.L0, run.L0], [run.H0, run.H0, 0], color="0.5", ls="--", lw=0.8,
+                        label="initial column")
+        # colour bar as tall as the axes, laid out before the disks are sized
+        from mpl_toolkits.axes_grid1 import make_axes_locatable
+        cax = make_axes_locatable(ax).append_axes("right", size="3%", pad=0.12)
+        cax.grid(False)
+        cb = fig.colorbar(matplotlib.cm.ScalarMappable(norm=norm, cmap=cmap), cax=cax)
         cb.set_label("disk speed (m/s)")
         ax.set_xlabel("$x$ (m)")
         ax.set_ylabel("$y$ (m)")
         ax.set_title(f"{run.t_str(f['time'])}   ({len(f['disks/radius'])} disks)")
         fig.tight_layout()
+        draw_disks(ax, f["disks/xyz"][:, :2], f["disks/radius"], f["disks/speed"], norm, cmap)
         out.append(run.save(fig, f"grains_{i}.png"))
     return out
 
@@ -566,7 +599,7 @@ def fig_solver(run):
     if not has(run.s, "time"):
         return None
     panels = [(c, lab) for c, lab in (("iterations", "NSCD iterations"), ("error", "residual"),
-                                      ("contacts", "contacts"), ("penetration", "max penetration (m)"))
+                                      ("contacts", "contacts"), ("penetration", "penetration (m)"))
               if has(run.s, c) and np.isfinite(run.s[c]).any()]
     if not panels or not any(c != "error" for c, _ in panels):
         return None
@@ -645,13 +678,18 @@ def make_all(run_dir, quiet=False):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("dir", help="run folder (with series.csv, summary.json, snapshots/)")
-    ap.add_argument("--quiet", action="store_true")
+    ap.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    ap.add_argument("--strict", action="store_true",
+                    help="exit with status 1 when a figure fails (by default a failed figure is "
+                         "reported and skipped, and the exit status stays 0)")
     args = ap.parse_args(argv)
     if not os.path.isdir(args.dir):
         print(f"talus_plot: {args.dir} is not a folder", file=sys.stderr)
         return 2
     made, failed = make_all(args.dir, args.quiet)
-    return 1 if failed else 0
+    if failed and args.quiet:
+        print("talus_plot: failed figures: " + ", ".join(failed), file=sys.stderr)
+    return 1 if (failed and args.strict) else 0
 
 
 if __name__ == "__main__":

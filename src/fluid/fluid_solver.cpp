@@ -573,6 +573,10 @@ void FluidSolver::boundary_force(const std::string& group, double F[2]) const {
     local[1] += h(kDofs * i + 1, 1);
   }
   MPI_Allreduce(local, F, 2, MPI_DOUBLE, MPI_SUM, comm_);
+  // The residual at a Dirichlet node is the traction (sigma - p I) n the fluid would need
+  // there (n out of the fluid); the body feels the opposite.
+  F[0] = -F[0];
+  F[1] = -F[1];
 }
 
 double FluidSolver::time_assembly(bool matrix, int repeats) {

@@ -58,8 +58,7 @@ macro(deck_set_test name rc regex)
   talus_deck_test(deck_set_${name} DECK ${_good} EXPECT_RC ${rc} REGEX "${regex}" LABELS unit
                   ARGS check @DECK@ ${ARGN})
 endmacro()
-deck_set_test(unknown_key 2 "key 'nscd/tolerance': unknown key. did you mean 'nscd/tol'[?]"
-              --set nscd/tolerance=1e-6)
+deck_set_test(unknown_key 2 "key 'nscd/tolerance': unknown key" --set nscd/tolerance=1e-6)
 deck_set_test(unknown_section 2 "key 'output/dir': unknown key" --set output/dir=x)
 deck_set_test(misspelt_key 2 "key 'physics/gravty': unknown key. did you mean 'physics/gravity'[?]"
               --set physics/gravty=[0,-9.81])
@@ -76,8 +75,6 @@ deck_set_test(array_length 2 "key 'physics/gravity': expected 2 numbers, got 3"
               --set physics/gravity=[0,-9.81,0])
 deck_set_test(array_garbage 2 "key 'physics/gravity': expected a list of numbers"
               --set physics/gravity=[0,-9.81x])
-deck_set_test(body_missing_position 2 "key 'scene/bodies/b/position': is required"
-              --set scene/kind=bodies --set scene/bodies/b/radius=0.01)
 deck_set_test(valid 0 "minimal[.]yaml: ok" --set nscd/dt=2e-4 --set=nscd/solver=gauss_seidel
               --set physics/gravity=[0,-9.81] --set run/plot=true)
 

@@ -42,9 +42,13 @@ TEST(Fclib, ExportedProblemIsSolvedByTheImpulses) {
     double un = u[2 * k], ut = u[2 * k + 1], rn = r[2 * k], rt = r[2 * k + 1];
     EXPECT_GE(rn, 0);
     EXPECT_GE(un, -tol) << k;
-    if (rn > 0) EXPECT_LT(std::fabs(un), tol) << k;
+    if (rn > 0) {
+      EXPECT_LT(std::fabs(un), tol) << k;
+    }
     EXPECT_LE(std::fabs(rt), mu[k] * rn * (1 + 1e-9) + 1e-300);
-    if (std::fabs(ut) > tol) EXPECT_NEAR(std::fabs(rt), mu[k] * rn, 1e-9 * rn) << k;
+    if (std::fabs(ut) > tol) {
+      EXPECT_NEAR(std::fabs(rt), mu[k] * rn, 1e-9 * rn) << k;
+    }
   }
   std::remove(path.c_str());
 }

@@ -42,7 +42,9 @@ TEST(LocalSolve, CoupledDelassusSatisfiesTheLaw) {
     EXPECT_GE(un, -1e-12);
     EXPECT_NEAR(un * rn, 0, 1e-12);
     EXPECT_LE(std::fabs(rt), mu * rn + 1e-12);
-    if (std::fabs(ut) > 1e-10) EXPECT_NEAR(rt, -mu * rn * (ut > 0 ? 1 : -1), 1e-10) << trial;
+    if (std::fabs(ut) > 1e-10) {
+      EXPECT_NEAR(rt, -mu * rn * (ut > 0 ? 1 : -1), 1e-10) << trial;
+    }
   }
 }
 
@@ -98,7 +100,9 @@ TEST(Colour, NoTwoContactsOfOneColourShareAMovableBody) {
   std::vector<std::vector<int>> seen(col.ncolours, std::vector<int>(e.bodies.n, 0));
   for (int k = 0; k < c.n; ++k)
     for (int side = 0; side < 2; ++side)
-      if (cb(k, side) >= 0) EXPECT_EQ(seen[colour(k)][cb(k, side)]++, 0) << "contact " << k;
+      if (cb(k, side) >= 0) {
+        EXPECT_EQ(seen[colour(k)][cb(k, side)]++, 0) << "contact " << k;
+      }
 }
 
 }  // namespace

@@ -28,6 +28,7 @@ RUNOUT_SHORT = (1.5, 0.9)   # runout = 1.5 a^0.9 for a < 3
 RUNOUT_TALL = (2.2, 0.6)    # runout = 2.2 a^0.6 for a >= 3
 HEIGHT_SHORT = (0.95, -0.05)  # Hf/H0 for a < 1
 HEIGHT_TALL = (0.95, -0.75)   # Hf/H0 for a >= 1
+IMMERSED = {"runout": 0.7, "height": 1.05}  # immersed prefactors = dry ones times these
 SCALING_C = 0.8             # runout = 0.8 x, x = (1/L0) rho/(rho-rho_f) sqrt(M U^2/2)
 RHO, RHO_F, PHI = 1840.0, 1000.0, 0.22
 
@@ -98,6 +99,25 @@ def write_snapshot(path, time, cxyz, ang, vel, nd, d):
     return len(dr)
 
 
+def xdmf_grid(name, time, nd):
+    """One temporal entry, as src/io/snapshot.cpp writes it (time with 6 significant digits)."""
+    def item(ds, cols):
+        dims = f"{nd} {cols}" if cols > 1 else f"{nd}"
+        return f'<DataItem Dimensions="{dims}" NumberType="Float" Precision="8" Format="HDF">{name}:{ds}</DataItem>'
+    return (f'    <Grid Name="disks" GridType="Uniform">\n      <Time Value="{time:g}"/>\n'
+            f'      <Topology TopologyType="Polyvertex" NumberOfElements="{nd}"/>\n'
+            f'      <Geometry GeometryType="XYZ">{item("/disks/xyz", 3)}</Geometry>\n'
+            f'      <Attribute Name="radius" Center="Node">{item("/disks/radius", 1)}</Attribute>\n'
+            f'      <Attribute Name="speed" Center="Node">{item("/disks/speed", 1)}</Attribute>\n'
+            "    </Grid>\n")
+
+
+def xdmf_doc(grids):
+    return ('<?xml version="1.0" ?>\n<Xdmf Version="3.0">\n <Domain>\n'
+            '  <Grid Name="grains" GridType="Collection" CollectionType="Temporal">\n'
+            + "".join(grids) + "  </Grid>\n </Domain>\n</Xdmf>\n")
+
+
 def make_fake_run(run, nsnap=2, L0=0.05, H0=0.1, seed=1, full_summary=True):
     """A column-collapse run folder; nsnap snapshots spread over the collapse."""
     rng = np.random.default_rng(seed)
@@ -155,10 +175,9 @@ def make_fake_run(run, nsnap=2, L0=0.05, H0=0.1, seed=1, full_summary=True):
         vel = (c1 - grain_state(c0, ang0, 0.0, L0, H0, Lf, Hf)[0]) * sd
         name = f"grains_{i:06d}.h5"
         nd_total = write_snapshot(os.path.join(run, "snapshots", name), t, cxyz, ang, vel, nd, d)
-        xdmf.append(f'<Grid Name="disks"><Time Value="{t}"/><!-- {name} {nd_total} --></Grid>')
+        xdmf.append(xdmf_grid(name, t, nd_total))
     with open(os.path.join(run, "snapshots", "grains.xdmf"), "w") as f:
-        f.write('<?xml version="1.0"?>\n<Xdmf Version="3.0"><Domain><Grid GridType="Collection" '
-                'CollectionType="Temporal">\n' + "\n".join(xdmf) + "\n</Grid></Domain></Xdmf>\n")
+        f.write(xdmf_doc(xdmf))
     # summary
     xp = np.linspace(0, Lf * 1.05, 60)
     hp = np.where(xp <= Lf, Hf * (1 - (xp / Lf) ** 0.7), 0.0)
@@ -198,6 +217,7 @@ def make_bodies_run(run):
     c = np.array([[0.0, 0.1, 0.0], [0.01, 0.2, 0.0]])
     write_snapshot(os.path.join(run, "snapshots", "grains_000000.h5"), 0.5, c, np.array([0.0, 1.0]),
                    np.array([[0.0, -1.0, 0.0], [0.0, -2.0, 0.0]]), np.array([3, 4]), 2e-3)
+    # no grains.xdmf here: the times come from the HDF5 'time' attribute
 
 
 # --------------------------------------------------------------------------- fake sweep
@@ -224,6 +244,9 @@ def make_fake_sweep(path):
                 H0 = a * L0
                 ro = law(a, RUNOUT_SHORT, RUNOUT_TALL, 3.0) * (1 + noise[k])
                 hf = law(a, HEIGHT_SHORT, HEIGHT_TALL, 1.0) * (1 + noise[k])
+                if immersed:
+                    ro *= IMMERSED["runout"]
+                    hf *= IMMERSED["height"]
                 U = u_front(ro, L0, H0, immersed)
                 tau = math.sqrt(2 * H0 / (G * (1 - RHO_F / RHO if immersed else 1.0)))
                 rows.append({"aspect_ratio": a, "seed": seed, "theta0": "random", "runout": ro,
@@ -247,6 +270,8 @@ def make_fake_sweep(path):
 # --------------------------------------------------------------------------- checks
 
 def run_script(script, *args):
+    if script.endswith("talus_plot.py"):
+        args = (*args, "--strict")  # a figure that raises fails the test
     p = subprocess.run([PY, script, *args], capture_output=True, text=True, timeout=300)
     return p.returncode, p.stdout + p.stderr
 
@@ -288,6 +313,16 @@ def main():
         for name in ("front", "energies", "fabric", "polar", "profile", "solver", "grains_0", "grains_1"):
             assert_png(os.path.join(figs, name + ".png"))
 
+        # 1b. snapshot times are read from grains.xdmf, matching the HDF5 attribute
+        sys.path.insert(0, tools)
+        import talus_plot
+        listed = talus_plot.xdmf_times(os.path.join(run, "snapshots", "grains.xdmf"))
+        assert sorted(listed) == ["grains_000000.h5", "grains_000001.h5"], listed
+        for name, t in listed.items():
+            t5 = talus_plot.snapshot_time(os.path.join(run, "snapshots", name))
+            assert abs(t - t5) <= 1e-5 * abs(t5), (name, t, t5)
+        assert len(talus_plot.Run(run).collapse_snapshots()) == 2
+
         # 2. missing keys: summary with nulls, empty lists, no collapse keys -> no crash
         bare = os.path.join(root, "bare")
         make_fake_run(bare, nsnap=2, full_summary=False)
@@ -305,6 +340,18 @@ def main():
         rc, out = run_script(plot, nosum)
         assert rc == 0 and "Traceback" not in out, out
         assert not os.path.exists(os.path.join(nosum, "figures", "grains_0.png"))
+
+        # 2c. junk: header-only series.csv, unparsable summary.json, a corrupt snapshot
+        junk = os.path.join(root, "junk")
+        os.makedirs(os.path.join(junk, "snapshots"), exist_ok=True)
+        with open(os.path.join(junk, "series.csv"), "w") as f:
+            f.write("time,step,stage,ep,ekx,eky,ekr,iterations,error,contacts,colours,penetration,substeps\n")
+        with open(os.path.join(junk, "summary.json"), "w") as f:
+            f.write("{not json")
+        with open(os.path.join(junk, "snapshots", "grains_000000.h5"), "wb") as f:
+            f.write(b"not an hdf5 file")
+        rc, out = run_script(plot, junk)
+        assert rc == 0 and "Traceback" not in out, out
 
         # 3. bodies scene: energies, solver and renderings only
         bodies = os.path.join(root, "bodies")
@@ -330,10 +377,11 @@ def main():
             for key, short, tall in (("runout", RUNOUT_SHORT, RUNOUT_TALL),
                                      ("height", HEIGHT_SHORT, HEIGHT_TALL)):
                 fs, ft = fits[key][cond]["short"], fits[key][cond]["tall"]
+                k = IMMERSED[key] if cond == "immersed" else 1.0
                 assert close(fs["exponent"], short[1]), (key, cond, fs)
-                assert close(fs["prefactor"], short[0]), (key, cond, fs)
+                assert close(fs["prefactor"], k * short[0]), (key, cond, fs)
                 assert close(ft["exponent"], tall[1]), (key, cond, ft)
-                assert close(ft["prefactor"], tall[0]), (key, cond, ft)
+                assert close(ft["prefactor"], k * tall[0]), (key, cond, ft)
                 assert fs["exponent_se"] is not None and fs["exponent_se"] < 1e-6, fs
         assert fits["runout"]["dry"]["short"]["n"] == 5 and fits["runout"]["dry"]["tall"]["n"] == 3
         assert fits["height"]["dry"]["short"]["n"] == 3 and fits["height"]["dry"]["tall"]["n"] == 5

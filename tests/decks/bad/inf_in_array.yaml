@@ -1,5 +1,5 @@
-# fault: -.inf inside a list of numbers
+# fault: .inf inside a list of numbers (Teuchos cannot even read -.inf)
 # expect: key 'physics/gravity': expected a
 talus:
   physics:
-    gravity: [0.0, -.inf]
+    gravity: [0.0, .inf]
