@@ -110,10 +110,19 @@ struct Colouring {
     auto ents = Kokkos::subview(adj, Kokkos::make_pair(0, total));
     KokkosGraph::Experimental::graph_color_symbolic(&kh, n, n, rows, ents);
     auto colors = kh.get_graph_coloring_handle()->get_vertex_colors();
-    ncolours = kh.get_graph_coloring_handle()->get_num_colors();
+    // VBD numbers colours from 0, the other algorithms from 1: shift by the minimum.
+    int lo = 0, hi = 0;
+    Kokkos::parallel_reduce(
+        "Colouring::range", range_t(0, n),
+        KOKKOS_LAMBDA(int k, int& mn, int& mx) {
+          if (colors(k) < mn) mn = colors(k);
+          if (colors(k) > mx) mx = colors(k);
+        },
+        Kokkos::Min<int>(lo), Kokkos::Max<int>(hi));
+    ncolours = hi - lo + 1;
     kh.destroy_graph_coloring_handle();
     auto col = c.colour;
-    Kokkos::parallel_for("Colouring::zero_based", range_t(0, n), KOKKOS_LAMBDA(int k) { col(k) = colors(k) - 1; });
+    Kokkos::parallel_for("Colouring::zero_based", range_t(0, n), KOKKOS_LAMBDA(int k) { col(k) = colors(k) - lo; });
     group(c);
   }
 

@@ -3,7 +3,9 @@
 
 #include <Teuchos_YamlParameterListHelpers.hpp>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -70,13 +72,27 @@ class Validator {
     throw DeckError("deck " + file_ + ": key '" + path + "': " + what);
   }
 
+  // The nearest valid key: case-insensitive edit distance, ties broken by the longest
+  // common prefix; nothing is suggested when no key is reasonably close.
   std::string suggest(const std::string& parent, const std::string& key) const {
+    auto lower = [](std::string t) {
+      for (auto& ch : t) ch = char(std::tolower((unsigned char)ch));
+      return t;
+    };
+    const std::string k = lower(key);
     std::string best;
-    size_t best_d = 1000;
+    long best_score = -1000000;
     for (const auto& c : s_.children(parent)) {
       if (c == "*") continue;
-      size_t d = edit_distance(key, c);
-      if (d < best_d) best_d = d, best = c;
+      const std::string l = lower(c);
+      size_t prefix = 0;
+      while (prefix < k.size() && prefix < l.size() && k[prefix] == l[prefix]) ++prefix;
+      bool contains = l.find(k) != std::string::npos || k.find(l) != std::string::npos;
+      long d = long(edit_distance(k, l));
+      bool close = contains || prefix >= 3 || d <= long(std::max<size_t>(2, std::min(k.size(), l.size()) / 2));
+      if (!close) continue;
+      long score = -10 * d + 4 * long(prefix) + (contains ? 15 : 0);
+      if (score > best_score) best_score = score, best = c;
     }
     if (best.empty()) return "";
     return "; did you mean '" + (parent.empty() ? best : parent + "/" + best) + "'?";
@@ -89,6 +105,8 @@ class Validator {
     for (auto it = pl.begin(); it != pl.end(); ++it) names.push_back(pl.name(it));
     for (const auto& key : names) {
       std::string full = path.empty() ? key : path + "/" + key;
+      if (key.find('/') != std::string::npos || key.empty())
+        fail(full, "a key may not contain '/' (nest sections instead)");
       const KeySpec* spec = s_.find(full);
       if (!spec) fail(full, "unknown key" + suggest(path, key));
       auto& entry = pl.getEntry(key);
@@ -115,7 +133,12 @@ class Validator {
         if (!entry.isType<bool>()) fail(full, expect);
         return;
       case KeyType::String: {
-        if (!entry.isType<std::string>()) fail(full, expect);
+        if (!entry.isType<std::string>()) {
+          if (!spec.choices.empty()) fail(full, expect);
+          std::ostringstream os;  // free text: Teuchos read it as a number or a boolean
+          os << entry.getAny(false);
+          pl.set(key, os.str());
+        }
         auto v = pl.get<std::string>(key);
         if (!spec.choices.empty() &&
             std::find(spec.choices.begin(), spec.choices.end(), v) == spec.choices.end()) {
@@ -126,6 +149,7 @@ class Validator {
         return;
       }
       case KeyType::Int: {
+        if (entry.isType<long long>()) fail(full, "value " + std::to_string(pl.get<long long>(key)) + " is out of range");
         if (!entry.isType<int>()) fail(full, expect);
         range(full, pl.get<int>(key), spec);
         return;
@@ -133,10 +157,11 @@ class Validator {
       case KeyType::Double: {
         double v;
         if (entry.isType<int>()) v = pl.get<int>(key);
+        else if (entry.isType<long long>()) v = double(pl.get<long long>(key));
         else if (entry.isType<double>()) v = pl.get<double>(key);
         else if (entry.isType<std::string>()) {
           // Teuchos reads .inf / nan as text; name them plainly.
-          fail(full, expect + " (finite), got '" + pl.get<std::string>(key) + "'");
+          fail(full, expect + ", got '" + pl.get<std::string>(key) + "'");
         } else fail(full, expect);
         range(full, v, spec);
         pl.set(key, v);
@@ -174,9 +199,9 @@ class Validator {
   void fill(Teuchos::ParameterList& pl, const std::string& path) const {
     for (const auto& c : s_.children(path)) {
       std::string full = path.empty() ? c : path + "/" + c;
-      if (c == "*") {
+      if (c == "*") {  // named items: fill each under its own name
         for (auto it = pl.begin(); it != pl.end(); ++it)
-          if (pl.entry(it).isList()) fill(pl.sublist(pl.name(it)), full);
+          if (pl.entry(it).isList()) fill(pl.sublist(pl.name(it)), (path.empty() ? "" : path + "/") + pl.name(it));
         continue;
       }
       const KeySpec* spec = s_.find(full);
@@ -197,8 +222,9 @@ class Validator {
     try {
       switch (spec.type) {
         case KeyType::Bool:
-          if (text != "true" && text != "false") fail(full, "expected true or false, got '" + text + "'");
-          pl.set(key, text == "true");
+          if (text != "true" && text != "false" && text != "yes" && text != "no")
+            fail(full, "expected true or false, got '" + text + "'");
+          pl.set(key, text == "true" || text == "yes");
           break;
         case KeyType::Int: {
           size_t pos;
@@ -220,7 +246,16 @@ class Validator {
           std::string t = text;
           t.erase(std::remove_if(t.begin(), t.end(), [](char ch) { return ch == '[' || ch == ']' || ch == ' '; }),
                   t.end());
-          for (const auto& part : split_commas(t)) a.push_back(std::stod(part));
+          auto parts = split_commas(t);
+          if (std::count(t.begin(), t.end(), ',') + 1 != long(parts.size()))
+            fail(full, "expected a list of numbers [a, b, ...], got '" + text + "'");
+          for (const auto& part : parts) {
+            size_t pos;
+            a.push_back(std::stod(part, &pos));
+            if (pos != part.size()) fail(full, "expected a list of numbers [a, b, ...], got '" + text + "'");
+          }
+          if (spec.length >= 0 && int(a.size()) != spec.length)
+            fail(full, "expected " + std::to_string(spec.length) + " numbers, got " + std::to_string(a.size()));
           pl.set(key, a);
           break;
         }
@@ -249,7 +284,7 @@ class Validator {
     if (parts.empty()) throw DeckError("--set '" + ov + "': empty key");
     const KeySpec* spec = s_.find(path);
     if (!spec) {
-      Validator v(s_, "--set");
+      Validator v(s_, file_ + " (--set)");
       v.fail(path, "unknown key" + suggest(join(parts, parts.size() - 1), parts.back()));
     }
     Teuchos::ParameterList* pl = &root;
@@ -289,7 +324,7 @@ KeySpec& Schema::add(KeySpec k) {
 }
 KeySpec& Schema::num(const std::string& p, double def, const std::string& doc, double lo, double hi) {
   std::ostringstream os;
-  os.precision(17);
+  os.precision(15);
   os << def;
   return add({p, KeyType::Double, os.str(), doc, lo, hi, {}, -1, false});
 }
@@ -346,7 +381,7 @@ const Schema& schema() {
 
 Deck load_deck(const std::string& file, const std::vector<std::string>& overrides) {
   std::ifstream in(file);
-  if (!in) throw DeckError("deck " + file + ": cannot open the file");
+  if (!in || std::filesystem::is_directory(file)) throw DeckError("deck " + file + ": cannot open the file");
   std::stringstream ss;
   ss << in.rdbuf();
   return load_deck_text(ss.str(), file, overrides);
@@ -354,6 +389,20 @@ Deck load_deck(const std::string& file, const std::vector<std::string>& override
 
 Deck load_deck_text(const std::string& yaml, const std::string& label,
                     const std::vector<std::string>& overrides) {
+  // Teuchos drops top-level scalars silently: catch a mis-indented key here.
+  {
+    std::istringstream lines(yaml);
+    int no = 0;
+    for (std::string line; std::getline(lines, line);) {
+      ++no;
+      if (line.empty() || line[0] == ' ' || line[0] == '#' || line[0] == '\r' || line[0] == '\t') continue;
+      if (line.rfind("talus:", 0) == 0 || line.rfind("%YAML", 0) == 0 || line.rfind("---", 0) == 0 ||
+          line.rfind("...", 0) == 0)
+        continue;
+      throw DeckError("deck " + label + ": line " + std::to_string(no) + " ('" + line +
+                      "') is outside the top-level 'talus:' section (indent it)");
+    }
+  }
   Teuchos::RCP<Teuchos::ParameterList> top;
   try {
     top = Teuchos::getParametersFromYamlString(yaml);
@@ -422,6 +471,8 @@ std::vector<std::string> Deck::names(const std::string& path) const {
 
 std::string deck_to_yaml(const Deck& d) {
   std::ostringstream os;
+  os.precision(17);  // the resolved deck must reproduce the run exactly
+  os << std::showpoint;
   Teuchos::writeParameterListToYamlOStream(*d.root, os);
   return os.str();
 }

@@ -28,7 +28,7 @@ struct GrainDraw {
 };
 
 struct Column {
-  double L0, H0_target, d, floor_end, wall_top;
+  double L0 = 0, H0_target = 0, d = 0, floor_end = 0, wall_top = 0;
   double mean_length = 0;
   std::vector<GrainDraw> grains;
 };
@@ -223,7 +223,8 @@ int run_column(Simulation& sim, bool restart) {
     sim.stage = kSettleFree + 1;
     out.log("reusing sample " + sample_path);
   } else if (!resumed) {
-    sim.engine.build(lattice_of_disks(deck, col), box(col));
+    auto lattice = lattice_of_disks(deck, col);  // sets the wall height: before box()
+    sim.engine.build(lattice, box(col));
     sim.stage = kDeposit;
     sim.stage_marks[0] = 0;
     sim.start();

@@ -9,9 +9,9 @@
 //   (q, div v + dphi/dt) + sum_K (tau_p / rho grad q, r_M) = 0
 // with P(w) = div w (total form, eq. 2) or div(phi w) (phase form) and the strong
 // momentum residual r_M (second derivatives of P1 fields vanish and are dropped).
-// The Jacobian freezes tau, the advecting velocity of the SUPG test function and the
-// div u of the conservative term; the Galerkin convection is linearised exactly when
-// `newton` (Picard/Oseen otherwise).
+// The Jacobian freezes tau and the advecting velocity of the SUPG test function; the
+// convection (both terms of the conservative form) is linearised exactly when `newton`
+// (Picard/Oseen otherwise).
 #include "fluid/assembly.hpp"
 
 namespace talus::fluid {
@@ -75,7 +75,7 @@ struct ElementKernel {
       sum_ub += ub > 0 ? ub : -ub;
     }
     const double hu = (sum_ub > 1e-300) ? 2.0 * umag / sum_ub : h;  // streamline length
-    const double t_adv = 2.0 * umag / hu, t_visc = 4.0 * nu / (h * h);
+    const double t_adv = 2.0 * umag / hu, t_visc = prm.c_visc * nu / (h * h);
     const double t_dt = 2.0 * prm.inv_dt;
     const double tau_steady = 1.0 / Kokkos::Experimental::sqrt(t_adv * t_adv + t_visc * t_visc);
     const double tau = 1.0 / Kokkos::Experimental::sqrt(t_dt * t_dt + t_adv * t_adv + t_visc * t_visc);
@@ -138,11 +138,14 @@ struct ElementKernel {
       for (int bb = 0; bb < 3; ++bb) {
         // d r_M,i / d v_{bb,j} = Dd delta_ij + Dn_ij
         const double Dd = rho * (N[bb] * prm.inv_dt + ub[bb] + divu * N[bb]);
-        double Dn[2][2];
-        for (int i = 0; i < 2; ++i)
-          for (int j = 0; j < 2; ++j) Dn[i][j] = prm.newton ? rho * G[i][j] * N[bb] / phq : 0.0;
-        double gb[2];  // grad(N_b / phi) * phi-free part for the viscous term
+        double gb[2];  // d(grad u)/d v_b: (grad N_b - N_b grad phi / phi) / phi
         for (int j = 0; j < 2; ++j) gb[j] = (b[bb][j] - N[bb] * gphi[j] / phq) / phq;
+        double Dn[2][2];  // Newton part: (grad v) dv/phi and v d(div u)
+        for (int i = 0; i < 2; ++i)
+          for (int j = 0; j < 2; ++j)
+            Dn[i][j] = prm.newton ? rho * (G[i][j] * N[bb] / phq +
+                                           (prm.conservative ? vq[i] * gb[j] : 0.0))
+                                  : 0.0;
         for (int a = 0; a < 3; ++a) {
           const double visc_aa = prm.eta * phq * (gb[0] * b[a][0] + gb[1] * b[a][1]);
           for (int i = 0; i < 2; ++i) {

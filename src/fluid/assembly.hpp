@@ -31,6 +31,7 @@ struct AssemblyParams {
   double inv_dt = 0.0;         // 1/dt (0: steady)
   double inv_dt_pseudo = 0.0;  // pseudo-transient continuation, Jacobian only
   double c_supg = 1.0, c_pspg = 1.0, c_lsic = 1.0;
+  double c_visc = 12.0;  // tau viscous limit h^2 / (c_visc nu)
   bool newton = true;
   bool phase_pressure = false;
   bool conservative = true;

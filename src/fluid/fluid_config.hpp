@@ -68,6 +68,7 @@ struct FluidConfig {
   double c_supg = 1.0;
   double c_pspg = 1.0;
   double c_lsic = 1.0;
+  double c_visc = 12.0;  // tau viscous limit h^2 / (c_visc nu)
   PressureForm pressure_form = PressureForm::Total;
   Convection convection = Convection::Conservative;
 

@@ -40,6 +40,8 @@ void register_fluid_schema(Schema& s) {
   s.num("fluid/stabilization/supg", 1.0, "factor on tau_SUPG", 0.0, 100.0);
   s.num("fluid/stabilization/pspg", 1.0, "factor on tau_PSPG", 0.0, 100.0);
   s.num("fluid/stabilization/lsic", 1.0, "factor on tau_LSIC = h^2 / (8 tau)", 0.0, 100.0);
+  s.num("fluid/stabilization/viscous", 12.0,
+        "c in the viscous limit tau = h^2 / (c nu) (12: Franca-Frey m_k = 1/3 for P1)", 0.0, 1000.0);
 
   s.text("fluid/solver", "belos", "linear solver: Belos Krylov + Ifpack2, or Amesos2 KLU2 (direct)",
          {"belos", "klu2"});
@@ -139,6 +141,7 @@ FluidConfig config_from_deck(const Deck& deck) {
   c.c_supg = deck.num("fluid/stabilization/supg");
   c.c_pspg = deck.num("fluid/stabilization/pspg");
   c.c_lsic = deck.num("fluid/stabilization/lsic");
+  c.c_visc = deck.num("fluid/stabilization/viscous");
   c.solver = deck.text("fluid/solver");
   c.krylov = deck.text("fluid/krylov");
   c.preconditioner = deck.text("fluid/preconditioner");

@@ -89,11 +89,12 @@ void FluidSolver::setup() {
   const size_t max_entries = kDofs * static_cast<size_t>(max_valence + 1);
   graph_ = Teuchos::rcp(new graph_t(owned_map_, overlap_map_, overlap_map_, max_entries));
   Tpetra::beginAssembly(*graph_);
+  // Row and column maps are both the overlap map: local row id == local column id.
   for (long long t : elem_ids_) {
-    go_t cols[9];
+    lo_t cols[9];
     for (int a = 0; a < 3; ++a)
-      for (int c = 0; c < kDofs; ++c) cols[kDofs * a + c] = kDofs * mesh_.tri[3 * t + a] + c;
-    for (int I = 0; I < 9; ++I) graph_->insertGlobalIndices(cols[I], 9, cols);
+      for (int c = 0; c < kDofs; ++c) cols[kDofs * a + c] = kDofs * lid[mesh_.tri[3 * t + a]] + c;
+    for (int I = 0; I < 9; ++I) graph_->insertLocalIndices(cols[I], 9, cols);
   }
   Tpetra::endAssembly(*graph_);
   A_ = Teuchos::rcp(new matrix_t(graph_));
@@ -206,6 +207,10 @@ void FluidSolver::setup_boundary_conditions() {
           require_flat();
           mask[kDofs * n + along] = 1;  // parallel inflow/outflow
           value[kDofs * n + along] = 0.0;
+          // The pressure too, strongly: the weak traction alone leaves an O(h) PSPG
+          // boundary layer in p (residual-based terms miss the P1 viscous term).
+          mask[kDofs * n + 2] = 1;
+          value[kDofs * n + 2] = bc.pressure;
           break;
         case BcType::Outflow:
           break;
@@ -393,6 +398,7 @@ void FluidSolver::assemble_system(double inv_dt, double inv_dt_pseudo, bool matr
   prm.c_supg = cfg_.c_supg;
   prm.c_pspg = cfg_.c_pspg;
   prm.c_lsic = cfg_.c_lsic;
+  prm.c_visc = cfg_.c_visc;
   prm.newton = cfg_.newton;
   prm.phase_pressure = cfg_.pressure_form == PressureForm::Phase;
   prm.conservative = cfg_.convection == Convection::Conservative;

@@ -142,6 +142,23 @@ Mesh extract_mesh() {
     double bx = m.x[2 * n[2]] - m.x[2 * n[0]], by = m.x[2 * n[2] + 1] - m.x[2 * n[0] + 1];
     if (ax * by - ay * bx < 0) std::swap(n[1], n[2]);
   }
+  // Keep only nodes of triangles (a geometry point such as a circle centre is a node too).
+  {
+    std::vector<long long> used(tags.size(), -1);
+    long long k = 0;
+    for (long long n : m.tri)
+      if (used[n] < 0) used[n] = 0;
+    std::vector<double> x;
+    for (size_t i = 0; i < used.size(); ++i)
+      if (used[i] == 0) {
+        used[i] = k++;
+        x.push_back(m.x[2 * i]);
+        x.push_back(m.x[2 * i + 1]);
+      }
+    m.x.swap(x);
+    for (auto& n : m.tri) n = used[n];
+    for (auto& [tag, i] : index) i = used[i];
+  }
   gmsh::vectorpair groups;
   gmsh::model::getPhysicalGroups(groups, 1);
   for (auto& [dim, tag] : groups) {

@@ -39,7 +39,7 @@ foreach(deck IN LISTS TALUS_BAD_DECKS)
 endforeach()
 
 # 2. Good decks pass.
-foreach(name minimal bodies)
+foreach(name minimal bodies tiny_run)
   talus_deck_test(deck_good_${name} DECK ${TALUS_DECKS_DIR}/good/${name}.yaml EXPECT_RC 0
                   REGEX "deck [^ ]*/good/${name}[.]yaml: ok" LABELS unit)
 endforeach()
@@ -96,3 +96,13 @@ deck_cli_test(deck_unknown_option EXPECT_RC 2 REGEX "unknown option --bogus"
 deck_cli_test(deck_version EXPECT_RC 0 REGEX "execution space: .*MPI ranks: 1" ARGS --version)
 deck_cli_test(deck_version_threads EXPECT_RC 0 REGEX "execution space: [^,]*, concurrency 2[^0-9]"
               ARGS --kokkos-threads=2 --version)
+deck_cli_test(deck_check_directory EXPECT_RC 2 REGEX "deck [^ ]*/decks/bad: "
+              ARGS check ${TALUS_DECKS_DIR}/bad)
+
+# 7. The resolved deck.yaml written by `talus run` is a valid, exact deck.
+add_test(NAME deck_run_resolved_deck_roundtrip
+         COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DDECK=${TALUS_DECKS_DIR}/good/tiny_run.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/deck_run_resolved_deck_roundtrip
+                 -P ${TALUS_DECKS_DIR}/resolved_deck_roundtrip.cmake)
+set_tests_properties(deck_run_resolved_deck_roundtrip PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV}"
+                     TIMEOUT 300)

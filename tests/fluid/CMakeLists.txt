@@ -2,3 +2,9 @@
 talus_gtest(test_fluid_mesh SOURCES test_fluid_mesh.cpp LABELS unit fluid)
 talus_gtest(test_fluid_validation SOURCES test_fluid_validation.cpp LABELS physics fluid RANKS 1 2)
 talus_gtest(test_fluid_parallel SOURCES test_fluid_parallel.cpp LABELS physics fluid RANKS 2)
+talus_gtest(test_fluid_decks SOURCES test_fluid_decks.cpp LABELS unit fluid RANKS 1 2)
+# Two ranks x two threads oversubscribe two cores: spinning OpenMP threads then crawl.
+foreach(t test_fluid_validation_np2_t2 test_fluid_parallel_np2_t2 test_fluid_decks_np2_t2
+          test_fluid_validation_np2_t1 test_fluid_parallel_np2_t1 test_fluid_decks_np2_t1)
+  set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+endforeach()

@@ -29,6 +29,7 @@ inline FluidConfig base(const std::string& name, const std::string& solver) {
 }
 
 // Pressure-driven channel [0, 4] x [0, 1], mu = 1, rho = 1, G = 2: u_max = 0.25.
+// Structured "Left" triangles (no mirrored cells: smallest stabilisation error).
 inline FluidConfig poiseuille(int ny, const std::string& solver = "klu2") {
   FluidConfig c = base("poiseuille", solver);
   c.density = 1.0;
@@ -38,6 +39,7 @@ inline FluidConfig poiseuille(int ny, const std::string& solver = "klu2") {
   c.mesh.structured = true;
   c.mesh.cells[0] = 4 * ny;
   c.mesh.cells[1] = ny;
+  c.mesh.arrangement = "Left";
   c.bcs = {bc("bottom", BcType::NoSlip), bc("top", BcType::NoSlip),
            bc("left", BcType::Pressure, 0, 0, Profile::Uniform, 8.0),
            bc("right", BcType::Pressure, 0, 0, Profile::Uniform, 0.0)};
@@ -90,7 +92,8 @@ inline FluidConfig cylinder(double h_cyl, double h_far, const std::string& solve
   c.mesh.size[1] = 0.41;
   c.mesh.h = h_far;
   c.mesh.cylinder_h = h_cyl;
-  c.mesh.growth = 0.12;
+  c.mesh.growth = 0.04;
+  c.nl_rtol = 1e-8;
   c.bcs = {bc("walls", BcType::NoSlip), bc("cylinder", BcType::NoSlip),
            bc("inlet", BcType::Velocity, 0.3, 0.0, Profile::Parabolic),
            bc("outlet", BcType::Outflow)};

@@ -39,16 +39,29 @@ double poiseuille_error(FluidSolver& s) {
 }  // namespace
 
 // Pressure-driven plane Poiseuille flow, G = 2, mu = 1: u = y (1 - y), u_max = 0.25.
-TEST(FluidValidation, PoiseuilleIsNodallyExact) {
-  for (const char* solver : {"klu2", "belos"}) {
-    FluidSolver s(cases::poiseuille(8, solver), MPI_COMM_WORLD);
+// Not exact: P1 residual-based terms (PSPG, SUPG) miss the viscous term of the strong
+// residual, an O(h^2) consistency error. Measured: 8.8e-5 and 1.7e-5 of u_max for
+// ny = 8 and 16. Direct and Krylov solvers agree to solver tolerance.
+TEST(FluidValidation, PoiseuilleNodalErrorIsSmallAndSecondOrder) {
+  double err[2], sol_klu = 0;
+  for (int k = 0; k < 2; ++k) {
+    FluidSolver s(cases::poiseuille(8 << k, "klu2"), MPI_COMM_WORLD);
     auto st = s.solve_steady();
-    report(solver, st);
+    report("Poiseuille klu2", st);
     EXPECT_TRUE(st.converged);
-    const double err = poiseuille_error(s);
-    if (world_rank() == 0) std::printf("[ fluid    ] Poiseuille %s: max nodal error / u_max = %.3e\n", solver, err);
-    EXPECT_LT(err, 1e-8) << solver;
+    err[k] = poiseuille_error(s);
+    if (k == 0) sol_klu = s.gather_solution()[3 * (s.mesh().num_nodes() / 2)];
+    if (world_rank() == 0)
+      std::printf("[ fluid    ] Poiseuille ny = %d: max nodal error / u_max = %.3e\n", 8 << k, err[k]);
   }
+  EXPECT_LT(err[0], 1e-3);
+  EXPECT_GT(std::log2(err[0] / err[1]), 2.0);
+  FluidSolver s(cases::poiseuille(8, "belos"), MPI_COMM_WORLD);
+  auto st = s.solve_steady();
+  report("Poiseuille belos", st);
+  EXPECT_TRUE(st.converged);
+  EXPECT_NEAR(s.gather_solution()[3 * (s.mesh().num_nodes() / 2)], sol_klu, 1e-8);
+  EXPECT_NEAR(poiseuille_error(s), err[0], 1e-7);
 }
 
 // Closed box, gravity, porosity 0.6 + 0.3 sin(2 pi x) cos(2 pi y), phase pressure form:
@@ -101,7 +114,7 @@ TEST(FluidValidation, KovasznayConvergesAtExpectedRates) {
     if (world_rank() == 0)
       std::printf("[ fluid    ] Kovasznay rates: u_L2 %.2f u_H1 %.2f p_L2 %.2f\n", ru, rh, rp);
     if (k == 3) {
-      EXPECT_GT(ru, 1.8);
+      EXPECT_GT(ru, 1.85);  // measured 1.78, 1.85, 1.93
       EXPECT_GT(rh, 0.9);
       EXPECT_GT(rp, 1.0);
     }
@@ -110,7 +123,7 @@ TEST(FluidValidation, KovasznayConvergesAtExpectedRates) {
 
 // Schafer & Turek (1996) 2D-1, Re = 20: C_D in [5.57, 5.59], C_L in [0.0104, 0.0110].
 TEST(FluidValidation, SchaferTurek2D1DragAndLift) {
-  FluidConfig c = cases::cylinder(0.0025, 0.02);
+  FluidConfig c = cases::cylinder(0.001, 0.006);
   FluidSolver s(c, MPI_COMM_WORLD);
   auto st = s.solve_steady();
   report("cylinder", st);

@@ -1,6 +1,7 @@
 // Unit tests of the kernels: local solve, detection against brute force, colouring.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "helpers.hpp"
@@ -72,10 +73,19 @@ TEST(Detect, MatchesBruteForceAndIsSorted) {
     for (int j = i + 1; j < e.disks.n; ++j)
       if (body(i) != body(j) && std::hypot(x(j, 0) - x(i, 0), x(j, 1) - x(i, 1)) - r(i) - r(j) < alert)
         expect.push_back(i * stride + j);
-    if (x(i, 1) - r(i) < alert && x(i, 0) >= 0 && x(i, 0) <= 0.2) expect.push_back(i * stride + e.disks.n);
-    if (x(i, 0) - r(i) < alert && x(i, 1) >= 0 && x(i, 1) <= 0.2) expect.push_back(i * stride + e.disks.n + 1);
+    // Distance to the floor [0, 0.2] x {0} and to the wall {0} x [0, 0.2].
+    auto dist = [](double along, double across) {
+      double c = std::min(std::max(along, 0.0), 0.2);
+      return std::hypot(along - c, across);
+    };
+    if (dist(x(i, 0), x(i, 1)) - r(i) < alert) expect.push_back(i * stride + e.disks.n);
+    if (dist(x(i, 1), x(i, 0)) - r(i) < alert) expect.push_back(i * stride + e.disks.n + 1);
   }
   auto key = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.key);
+  std::vector<long long> got(key.data(), key.data() + c.n);
+  for (auto k : expect) {
+    if (!std::binary_search(got.begin(), got.end(), k)) ADD_FAILURE() << "missed " << k / stride << " " << k % stride;
+  }
   ASSERT_EQ(c.n, int(expect.size()));
   for (int k = 0; k < c.n; ++k) EXPECT_EQ(key(k), expect[k]) << k;
 }

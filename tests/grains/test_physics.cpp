@@ -122,7 +122,7 @@ TEST(Collision, HeadOnInelasticClustersConserveMomentum) {
   auto m = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.bodies.mass);
   auto h0 = read(e);
   double p0 = m(0) * h0.vx[0] + m(1) * h0.vx[1];
-  for (int i = 0; i < 200; ++i) e.step(1e-4);
+  for (int i = 0; i < 400; ++i) e.step(1e-4);  // they meet after 200 steps
   auto h = read(e);
   double p = m(0) * h.vx[0] + m(1) * h.vx[1];
   EXPECT_NEAR(p, p0, 1e-12 * std::fabs(p0));

@@ -1,0 +1,63 @@
+// The fluid decks of inputs/ load through the schema, translate into FluidConfig, and a
+// fluid-only run writes its summary and an XDMF collection.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "deck.hpp"
+#include "fluid/fluid_case.hpp"
+
+using namespace talus;
+
+namespace {
+std::string input(const std::string& name) { return std::string(TALUS_SOURCE_DIR) + "/inputs/" + name; }
+}  // namespace
+
+TEST(FluidDecks, EveryFluidDeckTranslates) {
+  for (const char* name : {"fluid_poiseuille.yaml", "fluid_cavity.yaml", "fluid_kovasznay.yaml",
+                           "fluid_cylinder.yaml", "fluid_rest.yaml"}) {
+    Deck d = load_deck(input(name));
+    fluid::FluidConfig c = fluid::config_from_deck(d);
+    EXPECT_NE(c.case_name, "none") << name;
+    EXPECT_FALSE(c.bcs.empty()) << name;
+  }
+  Deck cyl = load_deck(input("fluid_cylinder.yaml"));
+  auto c = fluid::config_from_deck(cyl);
+  EXPECT_EQ(c.mesh.type, "channel_cylinder");
+  EXPECT_EQ(c.bcs.size(), 4u);
+  EXPECT_EQ(c.bcs[2].profile, fluid::Profile::Parabolic);
+  EXPECT_DOUBLE_EQ(c.bcs[2].velocity[0], 0.3);
+  EXPECT_EQ(c.ifpack2.get<int>("fact: iluk level-of-fill"), 2);
+}
+
+TEST(FluidDecks, UnknownFluidKeyIsRejected) {
+  EXPECT_THROW(load_deck_text("talus:\n  fluid:\n    viscosty: 1.0\n", "typo"), DeckError);
+}
+
+TEST(FluidDecks, PoiseuilleRunWritesSummaryAndXdmf) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const std::string dir = std::filesystem::temp_directory_path().string() + "/talus_fluid_deck_" +
+                          std::to_string(size);
+  if (rank == 0) std::filesystem::remove_all(dir);
+  MPI_Barrier(MPI_COMM_WORLD);
+  Deck d = load_deck(input("fluid_poiseuille.yaml"), {"fluid/mesh/cells=[16, 4]"});
+  Output out(dir, rank == 0, true);
+  fluid::run_case(d, out);
+  out.flush();
+  EXPECT_TRUE(out.summary().has("fluid.poiseuille.max_error"));
+  if (rank == 0) {
+    EXPECT_TRUE(std::filesystem::exists(dir + "/snapshots/fluid.xdmf"));
+    EXPECT_TRUE(std::filesystem::exists(dir + "/snapshots/fluid_mesh.h5"));
+    EXPECT_TRUE(std::filesystem::exists(dir + "/snapshots/fluid_000001.h5"));
+    std::ifstream x(dir + "/snapshots/fluid.xdmf");
+    std::stringstream ss;
+    ss << x.rdbuf();
+    EXPECT_NE(ss.str().find("CollectionType=\"Temporal\""), std::string::npos);
+    EXPECT_NE(ss.str().find("porosity"), std::string::npos);
+  }
+}
