@@ -1,7 +1,9 @@
 # Lid-driven cavity, Re = 100 (rho U L / eta with U = L = 1); compare with Ghia et al. (1982).
-# For Re = 1000: --set fluid/viscosity=0.001 --set fluid/mesh/cells=[96,96]
-#   --set fluid/mesh/grading=0.1 --set fluid/nonlinear/pseudo_dt=0.05
+# For Re = 1000: --set fluid/viscosity=0.001 --set fluid/mesh/grading=0.1
+#   --set fluid/nonlinear/pseudo_dt=0.2 --set fluid/nonlinear/max_iterations=80
 talus:
+  scene:
+    kind: fluid
   fluid:
     case: cavity
     density: 1.0

@@ -1,5 +1,7 @@
 # Kovasznay flow at Re = 40 on [-0.5, 1] x [-0.5, 1.5], exact velocity on the boundary.
 talus:
+  scene:
+    kind: fluid
   fluid:
     case: kovasznay
     density: 1.0

@@ -1,6 +1,8 @@
 # Water at rest in a closed box under gravity with a non-uniform porosity field
 # 0.6 + 0.3 sin(2 pi x) cos(2 pi y): no spurious currents, hydrostatic pressure.
 talus:
+  scene:
+    kind: fluid
   fluid:
     case: rest
     density: 1000.0

@@ -1,10 +1,13 @@
 #pragma once
 // Colouring of the contact graph: two contacts conflict when they share a body that
 // can move. Within one colour no two contacts touch the same body, so a parallel
-// sweep over a colour equals the sequential one. KokkosKernels' vertex-based
-// deterministic colouring (VBD) gives the same colours for any thread count.
-#include <KokkosGraph_Distance1Color.hpp>
-#include <KokkosKernels_Handle.hpp>
+// sweep over a colour equals the sequential one.
+// Jones-Plassmann colouring with priorities hashed from the contact keys: in each
+// round, an uncoloured contact whose priority beats every uncoloured neighbour takes
+// the smallest colour its neighbours lack. No neighbour of such a contact changes in
+// that round, so the result does not depend on the schedule or the thread count.
+// (KokkosKernels' VBD colouring was measured at 60 % of the step time: it allocates
+// and clears large work arrays on every call.)
 
 #include "kernels/types.hpp"
 
@@ -60,17 +63,81 @@ struct Incidence {
 };
 
 struct Colouring {
-  using handle_t = KokkosKernels::Experimental::KokkosKernelsHandle<int, int, double, exec_t, mem_t, mem_t>;
   int_v adj_start, adj;  // contact conflict graph
   int_v colour_start;    // contacts of colour k: order(colour_start(k) .. colour_start(k+1))
   int_v order;
+  int_v next;            // colour chosen in the current round
+  Kokkos::View<unsigned long long*, device_t> priority;
   int ncolours = 0;
+  int_v count_;
 
   // Colours c (fills c.colour, 0-based) given the body incidence lists.
   void run(const Bodies& b, const Contacts& c, const Incidence& inc) {
     ncolours = 0;
     if (c.n == 0) return;
-    if (int(adj_start.extent(0)) < c.n + 1) adj_start = int_v("Colouring::adj_start", c.n + c.n / 2 + 1);
+    const int n = c.n;
+    int total = build_graph(b, c, inc);
+    if (int(next.extent(0)) < n) {
+      next = int_v("Colouring::next", c.capacity);
+      priority = Kokkos::View<unsigned long long*, device_t>("Colouring::priority", c.capacity);
+    }
+    auto col = c.colour, nx = next;
+    auto pr = priority;
+    auto key = c.key;
+    auto as = adj_start, ad = adj;
+    Kokkos::parallel_for("Colouring::init", range_t(0, n), KOKKOS_LAMBDA(int k) {
+      unsigned long long h = (unsigned long long)key(k) * 0x9E3779B97F4A7C15ull;  // splitmix64
+      h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
+      h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
+      pr(k) = h ^ (h >> 31);
+      col(k) = -1;
+    });
+    (void)total;
+    int left = n;
+    while (left > 0) {
+      Kokkos::parallel_for("Colouring::round", range_t(0, n), KOKKOS_LAMBDA(int k) {
+        nx(k) = col(k);
+        if (col(k) >= 0) return;
+        unsigned long long used = 0;  // colours 0..63 taken by coloured neighbours
+        for (int e = as(k); e < as(k + 1); ++e) {
+          int j = ad(e);
+          int cj = col(j);
+          if (cj < 0) {
+            if (pr(j) > pr(k) || (pr(j) == pr(k) && j > k)) return;  // a neighbour goes first
+          } else if (cj < 64) {
+            used |= 1ull << cj;
+          }
+        }
+        int pick = 0;
+        while (pick < 64 && (used >> pick & 1ull)) ++pick;
+        if (pick == 64) {  // more than 64 colours around: search beyond the mask
+          for (pick = 64;; ++pick) {
+            bool taken = false;
+            for (int e = as(k); e < as(k + 1) && !taken; ++e) taken = col(ad(e)) == pick;
+            if (!taken) break;
+          }
+        }
+        nx(k) = pick;
+      });
+      int remaining = 0, top = 0;
+      Kokkos::parallel_reduce(
+          "Colouring::commit", range_t(0, n),
+          KOKKOS_LAMBDA(int k, int& r, int& mx) {
+            col(k) = nx(k);
+            if (nx(k) < 0) ++r;
+            if (nx(k) > mx) mx = nx(k);
+          },
+          remaining, Kokkos::Max<int>(top));
+      left = remaining;
+      ncolours = top + 1;
+    }
+    group(c);
+  }
+
+ private:
+  // Conflict graph in compressed rows: the other contacts of each contact's movable bodies.
+  int build_graph(const Bodies& b, const Contacts& c, const Incidence& inc) {
+    if (int(adj_start.extent(0)) < c.n + 1) adj_start = int_v("Colouring::adj_start", c.capacity + 1);
     auto as = adj_start;
     auto cb = c.body;
     auto flags = b.flags;
@@ -104,34 +171,16 @@ struct Colouring {
           if (li(e) != k) ad(w++) = li(e);
       }
     });
-    handle_t kh;
-    kh.create_graph_coloring_handle(KokkosGraph::COLORING_VBD);
-    auto rows = Kokkos::subview(adj_start, Kokkos::make_pair(0, n + 1));
-    auto ents = Kokkos::subview(adj, Kokkos::make_pair(0, total));
-    KokkosGraph::Experimental::graph_color_symbolic(&kh, n, n, rows, ents);
-    auto colors = kh.get_graph_coloring_handle()->get_vertex_colors();
-    // VBD numbers colours from 0, the other algorithms from 1: shift by the minimum.
-    int lo = 0, hi = 0;
-    Kokkos::parallel_reduce(
-        "Colouring::range", range_t(0, n),
-        KOKKOS_LAMBDA(int k, int& mn, int& mx) {
-          if (colors(k) < mn) mn = colors(k);
-          if (colors(k) > mx) mx = colors(k);
-        },
-        Kokkos::Min<int>(lo), Kokkos::Max<int>(hi));
-    ncolours = hi - lo + 1;
-    kh.destroy_graph_coloring_handle();
-    auto col = c.colour;
-    Kokkos::parallel_for("Colouring::zero_based", range_t(0, n), KOKKOS_LAMBDA(int k) { col(k) = colors(k) - lo; });
-    group(c);
+    return total;
   }
 
- private:
   // Contacts grouped by colour. The order inside a colour does not change the sweep.
   void group(const Contacts& c) {
     if (int(colour_start.extent(0)) < ncolours + 1) colour_start = int_v("Colouring::colour_start", ncolours + 1);
     if (int(order.extent(0)) < c.n) order = int_v("Colouring::order", c.n + c.n / 2 + 1);
-    int_v count("Colouring::count", ncolours);
+    if (int(count_.extent(0)) < ncolours) count_ = int_v("Colouring::count", 2 * ncolours);
+    auto count = count_;
+    Kokkos::deep_copy(count, 0);
     auto col = c.colour;
     Kokkos::parallel_for("Colouring::count", range_t(0, c.n), KOKKOS_LAMBDA(int k) {
       Kokkos::atomic_increment(&count(col(k)));

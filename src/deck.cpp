@@ -393,12 +393,19 @@ Deck load_deck_text(const std::string& yaml, const std::string& label,
   {
     std::istringstream lines(yaml);
     int no = 0;
+    bool seen_top = false;
     for (std::string line; std::getline(lines, line);) {
       ++no;
       if (line.empty() || line[0] == ' ' || line[0] == '#' || line[0] == '\r' || line[0] == '\t') continue;
-      if (line.rfind("talus:", 0) == 0 || line.rfind("%YAML", 0) == 0 || line.rfind("---", 0) == 0 ||
-          line.rfind("...", 0) == 0)
+      if (line.rfind("%YAML", 0) == 0 || line.rfind("---", 0) == 0 || line.rfind("...", 0) == 0) continue;
+      if (line.rfind("talus:", 0) == 0 && !seen_top) {
+        seen_top = true;
         continue;
+      }
+      if (!seen_top) {
+        std::string key = line.substr(0, line.find(':'));
+        throw DeckError("deck " + label + ": the top-level key must be 'talus:' (found '" + key + "')");
+      }
       throw DeckError("deck " + label + ": line " + std::to_string(no) + " ('" + line +
                       "') is outside the top-level 'talus:' section (indent it)");
     }

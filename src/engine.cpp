@@ -9,12 +9,7 @@
 
 namespace talus {
 
-Engine::Engine(const EngineSettings& s) : settings(s) {
-  nscd_.solver = s.solver;
-  nscd_.tol = s.tol;
-  nscd_.max_iterations = s.max_iterations;
-  nscd_.relaxation = s.relaxation;
-}
+Engine::Engine(const EngineSettings& s) : settings(s) {}
 
 void Engine::build(const std::vector<BodySpec>& specs, const std::vector<SegmentSpec>& segs) {
   const int nb = int(specs.size());
@@ -196,6 +191,11 @@ void Engine::warm_start(double dt) {
 }
 
 void Engine::substep(double dt, StepStats& st) {
+  // Settings may change between steps (tests, stages): the solver reads them here.
+  nscd_.solver = settings.solver;
+  nscd_.tol = settings.tol;
+  nscd_.max_iterations = settings.max_iterations;
+  nscd_.relaxation = settings.relaxation;
   Kokkos::Timer clock;
   detector_.run(bodies, disks, segments, materials, settings.alert * r_min, contacts);
   warm_start(dt);

@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
     const int threads = Kokkos::DefaultExecutionSpace::concurrency();
     std::ostringstream out;
     out << "ranks,threads,nodes,elements,assembly_residual_s,assembly_full_s,elements_per_s,"
-           "elements_per_s_per_core,prec,fill,prec_setup_s,krylov_its,krylov_solve_s,achieved_tol\n";
+           "elements_per_s_per_core,prec,fill,prec_setup_s,krylov_its,krylov_solve_s,achieved_"
+           "tol\n";
     for (long long target : targets) {
       // Structured unit square: nodes = (n + 1)^2.
       const int n = static_cast<int>(std::lround(std::sqrt(static_cast<double>(target)))) - 1;
@@ -54,7 +55,8 @@ int main(int argc, char** argv) {
       c.preconditioner = prec;
       c.ifpack2.set("fact: iluk level-of-fill", fill);
       if (prec == "SCHWARZ")
-        c.ifpack2.sublist("schwarz: inner preconditioner parameters").set("fact: iluk level-of-fill", fill);
+        c.ifpack2.sublist("schwarz: inner preconditioner parameters")
+            .set("fact: iluk level-of-fill", fill);
       c.belos.set("Convergence Tolerance", 1e-8);
       c.belos.set("Maximum Iterations", 2000);
       c.nl_max_iterations = 1;  // one Newton step: one linear solve of the Stokes-like start
@@ -67,9 +69,10 @@ int main(int argc, char** argv) {
       auto st = s.solve_steady();
       const double eps = ne_all / t_full;
       char line[512];
-      std::snprintf(line, sizeof line, "%d,%d,%lld,%lld,%.6f,%.6f,%.4g,%.4g,%s,%d,%.4f,%d,%.4f,%.3g\n",
-                    size, threads, s.mesh().num_nodes(), ne_all, t_res, t_full, eps,
-                    eps / (size * threads), prec.c_str(), fill, st.linear_setup_seconds, st.linear_iterations,
+      std::snprintf(line, sizeof line,
+                    "%d,%d,%lld,%lld,%.6f,%.6f,%.4g,%.4g,%s,%d,%.4f,%d,%.4f,%.3g\n", size, threads,
+                    s.mesh().num_nodes(), ne_all, t_res, t_full, eps, eps / (size * threads),
+                    prec.c_str(), fill, st.linear_setup_seconds, st.linear_iterations,
                     st.linear_solve_seconds, st.achieved_tol);
       out << line;
       if (rank == 0) {

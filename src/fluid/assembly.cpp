@@ -78,7 +78,8 @@ struct ElementKernel {
     const double t_adv = 2.0 * umag / hu, t_visc = prm.c_visc * nu / (h * h);
     const double t_dt = 2.0 * prm.inv_dt;
     const double tau_steady = 1.0 / Kokkos::Experimental::sqrt(t_adv * t_adv + t_visc * t_visc);
-    const double tau = 1.0 / Kokkos::Experimental::sqrt(t_dt * t_dt + t_adv * t_adv + t_visc * t_visc);
+    const double tau =
+        1.0 / Kokkos::Experimental::sqrt(t_dt * t_dt + t_adv * t_adv + t_visc * t_visc);
     const double tau_s = prm.c_supg * tau, tau_p = prm.c_pspg * tau;
     const double tau_c = prm.c_lsic * h * h / (8.0 * tau_steady);
 
@@ -125,12 +126,12 @@ struct ElementKernel {
       for (int a = 0; a < 3; ++a) {
         for (int i = 0; i < 2; ++i) {
           double pw = P * b[a][i] + (prm.phase_pressure ? N[a] * gphi[i] : 0.0);
-          Re[3 * a + i] += w * (N[a] * rgal[i] + sig[i][0] * b[a][0] + sig[i][1] * b[a][1] -
-                                pq * pw + tau_s * ub[a] * rm[i] +
-                                rho * tau_c * b[a][i] * (divv + dphi));
+          Re[3 * a + i] +=
+              w * (N[a] * rgal[i] + sig[i][0] * b[a][0] + sig[i][1] * b[a][1] - pq * pw +
+                   tau_s * ub[a] * rm[i] + rho * tau_c * b[a][i] * (divv + dphi));
         }
-        Re[3 * a + 2] += w * (N[a] * (divv + dphi) +
-                              tau_p / rho * (b[a][0] * rm[0] + b[a][1] * rm[1]));
+        Re[3 * a + 2] +=
+            w * (N[a] * (divv + dphi) + tau_p / rho * (b[a][0] * rm[0] + b[a][1] * rm[1]));
       }
       if (!prm.matrix) continue;
 
@@ -143,9 +144,10 @@ struct ElementKernel {
         double Dn[2][2];  // Newton part: (grad v) dv/phi and v d(div u)
         for (int i = 0; i < 2; ++i)
           for (int j = 0; j < 2; ++j)
-            Dn[i][j] = prm.newton ? rho * (G[i][j] * N[bb] / phq +
-                                           (prm.conservative ? vq[i] * gb[j] : 0.0))
-                                  : 0.0;
+            Dn[i][j] =
+                prm.newton
+                    ? rho * (G[i][j] * N[bb] / phq + (prm.conservative ? vq[i] * gb[j] : 0.0))
+                    : 0.0;
         for (int a = 0; a < 3; ++a) {
           const double visc_aa = prm.eta * phq * (gb[0] * b[a][0] + gb[1] * b[a][1]);
           for (int i = 0; i < 2; ++i) {

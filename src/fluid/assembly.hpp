@@ -21,7 +21,7 @@ struct AssemblyData {
   Kokkos::View<lo_t*, fdevice_t> bc_dofs;
   Kokkos::View<lo_t*, fdevice_t> bc_cols;
   Kokkos::View<double*, fdevice_t> bc_values;
-  Kokkos::View<double*, fdevice_t> traction;      // owned dofs: weak boundary residual
+  Kokkos::View<double*, fdevice_t> traction;  // owned dofs: weak boundary residual
 };
 
 struct AssemblyParams {

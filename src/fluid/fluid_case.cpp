@@ -18,20 +18,20 @@ namespace {
 // Ghia, Ghia & Shin (1982), Tables I and II.
 const double kGhiaY[17] = {1.0000, 0.9766, 0.9688, 0.9609, 0.9531, 0.8516, 0.7344, 0.6172, 0.5000,
                            0.4531, 0.2813, 0.1719, 0.1016, 0.0703, 0.0625, 0.0547, 0.0};
-const double kGhiaU100[17] = {1, 0.84123, 0.78871, 0.73722, 0.68717, 0.23151, 0.00332, -0.13641,
-                              -0.20581, -0.21090, -0.15662, -0.10150, -0.06434, -0.04775, -0.04192,
-                              -0.03717, 0};
-const double kGhiaU1000[17] = {1, 0.65928, 0.57492, 0.51117, 0.46604, 0.33304, 0.18719, 0.05702,
-                               -0.06080, -0.10648, -0.27805, -0.38289, -0.29730, -0.22220,
-                               -0.20196, -0.18109, 0};
+const double kGhiaU100[17] = {1,        0.84123,  0.78871,  0.73722,  0.68717,  0.23151,
+                              0.00332,  -0.13641, -0.20581, -0.21090, -0.15662, -0.10150,
+                              -0.06434, -0.04775, -0.04192, -0.03717, 0};
+const double kGhiaU1000[17] = {1,        0.65928,  0.57492,  0.51117,  0.46604,  0.33304,
+                               0.18719,  0.05702,  -0.06080, -0.10648, -0.27805, -0.38289,
+                               -0.29730, -0.22220, -0.20196, -0.18109, 0};
 const double kGhiaX[17] = {1.0000, 0.9688, 0.9609, 0.9531, 0.9453, 0.9063, 0.8594, 0.8047, 0.5000,
                            0.2344, 0.2266, 0.1563, 0.0938, 0.0781, 0.0703, 0.0625, 0.0};
-const double kGhiaV100[17] = {0, -0.05906, -0.07391, -0.08864, -0.10313, -0.16914, -0.22445,
-                              -0.24533, 0.05454, 0.17527, 0.17507, 0.16077, 0.12317, 0.10890,
-                              0.10091, 0.09233, 0};
-const double kGhiaV1000[17] = {0, -0.21388, -0.27669, -0.33714, -0.39188, -0.51550, -0.42665,
-                               -0.31966, 0.02526, 0.32235, 0.33075, 0.37095, 0.32627, 0.30353,
-                               0.29012, 0.27485, 0};
+const double kGhiaV100[17] = {0,        -0.05906, -0.07391, -0.08864, -0.10313, -0.16914,
+                              -0.22445, -0.24533, 0.05454,  0.17527,  0.17507,  0.16077,
+                              0.12317,  0.10890,  0.10091,  0.09233,  0};
+const double kGhiaV1000[17] = {0,        -0.21388, -0.27669, -0.33714, -0.39188, -0.51550,
+                               -0.42665, -0.31966, 0.02526,  0.32235,  0.33075,  0.37095,
+                               0.32627,  0.30353,  0.29012,  0.27485,  0};
 
 // Dunavant degree-5 rule: barycentric points and weights (sum 1).
 const double kQ7[7][4] = {
@@ -148,8 +148,8 @@ RestErrors rest_errors(const FluidSolver& s) {
   for (long long n = 0; n < m.num_nodes(); ++n) {
     const double vx = sol[kDofs * n], vy = sol[kDofs * n + 1];
     e.max_velocity = std::max(e.max_velocity, std::hypot(vx, vy));
-    const double ph = p0 + c.density * (c.gravity[0] * (m.x[2 * n] - x0) +
-                                        c.gravity[1] * (m.x[2 * n + 1] - y0));
+    const double ph =
+        p0 + c.density * (c.gravity[0] * (m.x[2 * n] - x0) + c.gravity[1] * (m.x[2 * n + 1] - y0));
     e.max_pressure_error = std::max(e.max_pressure_error, std::abs(sol[kDofs * n + 2] - ph));
   }
   return e;
@@ -195,7 +195,7 @@ void run_case(const FluidConfig& cfg, Output* out, MPI_Comm comm) {
   std::unique_ptr<SnapshotWriter> writer;
   if (out) {
     writer.reset(new SnapshotWriter(*out));
-    writer->write(s, 0.0);
+    if (!cfg.steady) writer->write(s, 0.0);  // steady: the converged state only
   }
   long long nl_its = 0, lin_its = 0, steps = 0;
   bool converged = true;
@@ -246,7 +246,8 @@ void run_case(const FluidConfig& cfg, Output* out, MPI_Comm comm) {
       sum.set("fluid.ghia.u_error", e.u);
       sum.set("fluid.ghia.v_error", e.v);
       char buf[128];
-      std::snprintf(buf, sizeof buf, "fluid: cavity Re %d, Ghia max error u %.4f v %.4f", ire, e.u, e.v);
+      std::snprintf(buf, sizeof buf, "fluid: cavity Re %d, Ghia max error u %.4f v %.4f", ire, e.u,
+                    e.v);
       log_line(out, rank, buf);
     }
   } else if (cfg.case_name == "kovasznay") {

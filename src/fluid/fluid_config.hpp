@@ -16,18 +16,18 @@ struct MeshSpec {
   std::string type = "rectangle";  // rectangle | channel_cylinder | file
   std::string file;                // .msh path (type == file)
   double origin[2] = {0.0, 0.0};
-  double size[2] = {1.0, 1.0};     // rectangle or channel extent
-  double h = 0.05;                 // element size away from refinement
-  bool structured = false;         // transfinite rectangle (cells[] per side)
+  double size[2] = {1.0, 1.0};  // rectangle or channel extent
+  double h = 0.05;              // element size away from refinement
+  bool structured = false;      // transfinite rectangle (cells[] per side)
   int cells[2] = {20, 20};
   std::string arrangement = "AlternateLeft";
-  double grading = 1.0;            // transfinite "Bump" coefficient (<1 refines at both ends)
+  double grading = 1.0;                 // transfinite "Bump" coefficient (<1 refines at both ends)
   double refine_box[4] = {0, 0, 0, 0};  // xmin ymin xmax ymax
   double refine_h = 0.0;                // 0: no refinement box
   double cylinder_center[2] = {0.2, 0.2};
   double cylinder_radius = 0.05;
-  double cylinder_h = 0.005;       // element size on the cylinder
-  double growth = 0.2;             // size growth per unit distance from the cylinder
+  double cylinder_h = 0.005;  // element size on the cylinder
+  double growth = 0.2;        // size growth per unit distance from the cylinder
 };
 
 enum class BcType { NoSlip, Slip, Velocity, Pressure, Outflow };
@@ -59,7 +59,7 @@ struct FluidConfig {
   double end_time = 1.0;
   int output_every = 0;  // snapshots every n steps (0: first and last only)
 
-  bool newton = true;    // false: Picard (Oseen) linearisation
+  bool newton = true;  // false: Picard (Oseen) linearisation
   double nl_rtol = 1e-8;
   double nl_atol = 1e-12;
   int nl_max_iterations = 30;
@@ -72,8 +72,8 @@ struct FluidConfig {
   PressureForm pressure_form = PressureForm::Total;
   Convection convection = Convection::Conservative;
 
-  std::string solver = "belos";        // belos | klu2
-  std::string krylov = "GMRES";        // Belos solver name
+  std::string solver = "belos";          // belos | klu2
+  std::string krylov = "GMRES";          // Belos solver name
   std::string preconditioner = "RILUK";  // Ifpack2 name or NONE
   Teuchos::ParameterList belos;
   Teuchos::ParameterList ifpack2;
@@ -84,7 +84,7 @@ struct FluidConfig {
   std::string pin_mode = "auto";  // auto | on | off
   double pin_point[2] = {0.0, 0.0};
 
-  double porosity_base = 1.0;       // initial porosity field for fluid-only cases
+  double porosity_base = 1.0;  // initial porosity field for fluid-only cases
   double porosity_amplitude = 0.0;
   double porosity_wavelength = 1.0;
 };

@@ -76,8 +76,8 @@ void SnapshotWriter::write(const FluidSolver& solver, double time) {
       std::ostringstream s;
       s << "<DataItem Dimensions=\"" << rows;
       if (cols > 1) s << " " << cols;
-      s << "\" NumberType=\"" << (is_int ? "Int" : "Float")
-        << "\" Precision=\"8\" Format=\"HDF\">" << file << ":/" << set << "</DataItem>";
+      s << "\" NumberType=\"" << (is_int ? "Int" : "Float") << "\" Precision=\"8\" Format=\"HDF\">"
+        << file << ":/" << set << "</DataItem>";
       return s.str();
     };
     x << "   <Grid Name=\"step" << k << "\" GridType=\"Uniform\">\n"

@@ -27,7 +27,7 @@ class SnapshotWriter {
 // Low-level helper: an HDF5 file of named double/int64 datasets, written atomically.
 struct H5Dataset {
   std::string name;
-  std::vector<double> real;      // used when ints is empty
+  std::vector<double> real;  // used when ints is empty
   std::vector<long long> ints;
   long long rows = 0, cols = 1;
 };

@@ -9,8 +9,10 @@ namespace talus {
 
 void register_fluid_schema(Schema& s) {
   const double inf = std::numeric_limits<double>::infinity();
-  s.section("fluid", "volume-averaged Navier-Stokes fluid (absent: dry run, no fluid objects)", true);
-  s.text("fluid/case", "none", "fluid-only benchmark run by `talus run` when the deck has no grains",
+  s.section("fluid", "volume-averaged Navier-Stokes fluid (absent: dry run, no fluid objects)",
+            true);
+  s.text("fluid/case", "none",
+         "fluid-only benchmark run by `talus run` when the deck has no grains",
          {"poiseuille", "kovasznay", "cavity", "cylinder", "rest", "none"});
   s.num("fluid/density", 1000.0, "fluid density rho_f (kg/m^3)", 0.0, inf);
   s.num("fluid/viscosity", 1e-3, "dynamic viscosity eta (Pa s)", 0.0, inf);
@@ -21,16 +23,20 @@ void register_fluid_schema(Schema& s) {
   s.integer("fluid/output_every", 0, "snapshot every n fluid steps (0: first and last only)", 0,
             1000000000);
   s.text("fluid/pressure_form", "total",
-         "total: -grad p (paper eq. 2); phase: -phi grad p (grains' pressure-gradient share folded in)",
+         "total: -grad p (paper eq. 2); phase: -phi grad p (grains' pressure-gradient share folded "
+         "in)",
          {"total", "phase"});
   s.text("fluid/convection", "conservative",
          "convective term: div(rho v v / phi) (conservative) or rho (v/phi).grad v (advective)",
          {"conservative", "advective"});
 
   s.section("fluid/nonlinear", "Newton or Picard iterations per step");
-  s.text("fluid/nonlinear/method", "newton", "linearisation of the convective term", {"newton", "picard"});
-  s.num("fluid/nonlinear/tol", 1e-8, "relative residual reduction that ends the iterations", 0.0, 1.0);
-  s.num("fluid/nonlinear/abs_tol", 1e-12, "absolute residual norm that ends the iterations", 0.0, inf);
+  s.text("fluid/nonlinear/method", "newton", "linearisation of the convective term",
+         {"newton", "picard"});
+  s.num("fluid/nonlinear/tol", 1e-8, "relative residual reduction that ends the iterations", 0.0,
+        1.0);
+  s.num("fluid/nonlinear/abs_tol", 1e-12, "absolute residual norm that ends the iterations", 0.0,
+        inf);
   s.integer("fluid/nonlinear/max_iterations", 30, "iteration limit per step", 1, 10000);
   s.num("fluid/nonlinear/pseudo_dt", 0.0,
         "steady solves: first pseudo-time step of pseudo-transient continuation (0: plain Newton)",
@@ -41,7 +47,8 @@ void register_fluid_schema(Schema& s) {
   s.num("fluid/stabilization/pspg", 1.0, "factor on tau_PSPG", 0.0, 100.0);
   s.num("fluid/stabilization/lsic", 1.0, "factor on tau_LSIC = h^2 / (8 tau)", 0.0, 100.0);
   s.num("fluid/stabilization/viscous", 12.0,
-        "c in the viscous limit tau = h^2 / (c nu) (12: Franca-Frey m_k = 1/3 for P1)", 0.0, 1000.0);
+        "c in the viscous limit tau = h^2 / (c nu) (12: Franca-Frey m_k = 1/3 for P1)", 0.0,
+        1000.0);
 
   s.text("fluid/solver", "belos", "linear solver: Belos Krylov + Ifpack2, or Amesos2 KLU2 (direct)",
          {"belos", "klu2"});
@@ -54,7 +61,8 @@ void register_fluid_schema(Schema& s) {
 
   s.section("fluid/mesh", "gmsh mesh built on rank 0, or a .msh file");
   s.text("fluid/mesh/type", "rectangle", "geometry", {"rectangle", "channel_cylinder", "file"});
-  s.text("fluid/mesh/file", "", "gmsh .msh file (type file); boundary groups are its physical names");
+  s.text("fluid/mesh/file", "",
+         "gmsh .msh file (type file); boundary groups are its physical names");
   s.array("fluid/mesh/origin", "[0, 0]", "lower-left corner (m)", 2);
   s.array("fluid/mesh/size", "[1, 1]", "width and height (m)", 2);
   s.num("fluid/mesh/h", 0.05, "element size (m)", 0.0, inf);
@@ -72,14 +80,17 @@ void register_fluid_schema(Schema& s) {
   s.num("fluid/mesh/growth", 0.2, "size growth per unit distance from the cylinder", 0.0, inf);
 
   s.section("fluid/bc", "boundary conditions by physical group name, applied in deck order");
-  s.section("fluid/bc/*", "one boundary group (rectangle: bottom right top left; channel: inlet "
-                          "outlet walls cylinder)");
+  s.section("fluid/bc/*",
+            "one boundary group (rectangle: bottom right top left; channel: inlet "
+            "outlet walls cylinder)");
   s.text("fluid/bc/*/type", "noslip",
          "noslip | slip (zero normal velocity) | velocity | pressure (normal traction -p n, zero "
          "tangential velocity) | outflow (traction free)",
          {"noslip", "slip", "velocity", "pressure", "outflow"});
-  s.text("fluid/bc/*/profile", "uniform", "velocity profile: uniform, parabolic along the group "
-         "(peak = velocity), kovasznay (exact, Re = rho/eta)", {"uniform", "parabolic", "kovasznay"});
+  s.text("fluid/bc/*/profile", "uniform",
+         "velocity profile: uniform, parabolic along the group "
+         "(peak = velocity), kovasznay (exact, Re = rho/eta)",
+         {"uniform", "parabolic", "kovasznay"});
   s.array("fluid/bc/*/velocity", "[0, 0]", "prescribed velocity or parabola peak (m/s)", 2);
   s.num("fluid/bc/*/pressure", 0.0, "prescribed pressure (Pa, type pressure)");
 
@@ -88,7 +99,8 @@ void register_fluid_schema(Schema& s) {
          {"auto", "on", "off"});
   s.array("fluid/pressure_pin/point", "[0, 0]", "the node nearest this point has p = 0", 2);
 
-  s.section("fluid/porosity", "initial porosity of fluid-only cases: base + amp sin(2 pi x/l) cos(2 pi y/l)");
+  s.section("fluid/porosity",
+            "initial porosity of fluid-only cases: base + amp sin(2 pi x/l) cos(2 pi y/l)");
   s.num("fluid/porosity/base", 1.0, "mean porosity", 0.0, 1.0);
   s.num("fluid/porosity/amplitude", 0.0, "amplitude of the porosity modulation", 0.0, 1.0);
   s.num("fluid/porosity/wavelength", 1.0, "wavelength l of the modulation (m)", 0.0, inf);
@@ -130,9 +142,10 @@ FluidConfig config_from_deck(const Deck& deck) {
   c.dt = deck.num("fluid/dt");
   c.end_time = deck.num("fluid/end_time");
   c.output_every = deck.integer("fluid/output_every");
-  c.pressure_form = deck.text("fluid/pressure_form") == "phase" ? PressureForm::Phase : PressureForm::Total;
+  c.pressure_form =
+      deck.text("fluid/pressure_form") == "phase" ? PressureForm::Phase : PressureForm::Total;
   c.convection = deck.text("fluid/convection") == "advective" ? Convection::Advective
-                                                               : Convection::Conservative;
+                                                              : Convection::Conservative;
   c.newton = deck.text("fluid/nonlinear/method") == "newton";
   c.nl_rtol = deck.num("fluid/nonlinear/tol");
   c.nl_atol = deck.num("fluid/nonlinear/abs_tol");
@@ -157,7 +170,8 @@ FluidConfig config_from_deck(const Deck& deck) {
   m.h = deck.num("fluid/mesh/h");
   m.structured = deck.flag("fluid/mesh/structured");
   auto cells = deck.array("fluid/mesh/cells");
-  for (int i = 0; i < 2 && i < static_cast<int>(cells.size()); ++i) m.cells[i] = static_cast<int>(cells[i]);
+  for (int i = 0; i < 2 && i < static_cast<int>(cells.size()); ++i)
+    m.cells[i] = static_cast<int>(cells[i]);
   m.arrangement = deck.text("fluid/mesh/arrangement");
   m.grading = deck.num("fluid/mesh/grading");
   copy2(deck.array("fluid/mesh/refine_box"), m.refine_box, 4);

@@ -82,22 +82,37 @@ void FluidSolver::setup() {
   importer_ = Teuchos::rcp(new import_t(owned_map_, overlap_map_));
 
   // FE graph: one 9 x 9 clique per owned element, built once.
-  std::vector<int> valence(overlap_nodes_.size(), 0);
-  for (long long t : elem_ids_)
-    for (int a = 0; a < 3; ++a) valence[lid[mesh_.tri[3 * t + a]]] += 2;
+  // Row lengths bound from the whole mesh: an owned row also receives the columns of
+  // elements owned by other ranks. The column map is built by Tpetra for the same reason.
+  std::vector<int> valence(mesh_.num_nodes(), 0);
+  for (long long t = 0; t < nt; ++t)
+    for (int a = 0; a < 3; ++a) valence[mesh_.tri[3 * t + a]] += 2;
   const int max_valence = *std::max_element(valence.begin(), valence.end());
   const size_t max_entries = kDofs * static_cast<size_t>(max_valence + 1);
-  graph_ = Teuchos::rcp(new graph_t(owned_map_, overlap_map_, overlap_map_, max_entries));
+  graph_ = Teuchos::rcp(new graph_t(owned_map_, overlap_map_, max_entries));
   Tpetra::beginAssembly(*graph_);
-  // Row and column maps are both the overlap map: local row id == local column id.
   for (long long t : elem_ids_) {
-    lo_t cols[9];
+    go_t cols[9];
     for (int a = 0; a < 3; ++a)
-      for (int c = 0; c < kDofs; ++c) cols[kDofs * a + c] = kDofs * lid[mesh_.tri[3 * t + a]] + c;
-    for (int I = 0; I < 9; ++I) graph_->insertLocalIndices(cols[I], 9, cols);
+      for (int c = 0; c < kDofs; ++c) cols[kDofs * a + c] = kDofs * mesh_.tri[3 * t + a] + c;
+    for (int I = 0; I < 9; ++I) graph_->insertGlobalIndices(cols[I], 9, cols);
   }
   Tpetra::endAssembly(*graph_);
   A_ = Teuchos::rcp(new matrix_t(graph_));
+  {
+    auto lg = graph_->getLocalGraphDevice();  // owned rows: the graph is in owned mode
+    using row_map_t = typename crs_t::local_graph_device_type::row_map_type::non_const_type;
+    using entries_t = typename crs_t::local_graph_device_type::entries_type::non_const_type;
+    row_map_t rows("fluid::rows", lg.row_map.extent(0));
+    entries_t cols("fluid::cols", lg.entries.extent(0));
+    Kokkos::deep_copy(rows, lg.row_map);
+    Kokkos::deep_copy(cols, lg.entries);
+    auto g = Teuchos::rcp(
+        new Tpetra::CrsGraph<lo_t, go_t, fnode_t>(owned_map_, graph_->getColMap(), rows, cols));
+    g->fillComplete(owned_map_, owned_map_);
+    Ac_ = Teuchos::rcp(new crs_t(g));
+    Ac_->fillComplete(owned_map_, owned_map_);
+  }
   R_ = Teuchos::rcp(new femv_t(owned_map_, importer_, 2));
   x_ = Teuchos::rcp(new mv_t(owned_map_, 1));
   x_old_ = Teuchos::rcp(new mv_t(owned_map_, 1));
@@ -118,7 +133,8 @@ void FluidSolver::setup() {
       for (int a = 0; a < 3; ++a) {
         long long n = mesh_.tri[3 * elem_ids_[e] + a];
         hn(e, a) = lid[n];
-        for (int c = 0; c < kDofs; ++c) hc(e, kDofs * a + c) = colmap->getLocalElement(kDofs * n + c);
+        for (int c = 0; c < kDofs; ++c)
+          hc(e, kDofs * a + c) = colmap->getLocalElement(kDofs * n + c);
       }
     Kokkos::deep_copy(en, hn);
     Kokkos::deep_copy(ec, hc);
@@ -140,7 +156,7 @@ void FluidSolver::setup() {
   porosity_old_owned_ = porosity_owned_;
   source_owned_.assign(2 * num_owned_nodes(), 0.0);
   setup_boundary_conditions();
-  linear_.reset(new LinearSolver(cfg_, A_));
+  linear_.reset(new LinearSolver(cfg_, Ac_));
 }
 
 void FluidSolver::setup_boundary_conditions() {
@@ -231,10 +247,12 @@ void FluidSolver::setup_boundary_conditions() {
         }
       for (size_t k = 0; k + 1 < ed.size(); k += 2) {
         const long long a = ed[k], b = ed[k + 1], c = third.at(key(a, b));
-        const double tx = mesh_.x[2 * b] - mesh_.x[2 * a], ty = mesh_.x[2 * b + 1] - mesh_.x[2 * a + 1];
+        const double tx = mesh_.x[2 * b] - mesh_.x[2 * a],
+                     ty = mesh_.x[2 * b + 1] - mesh_.x[2 * a + 1];
         const double len = std::hypot(tx, ty);
         double nx = ty / len, ny = -tx / len;
-        const double cx = mesh_.x[2 * c] - mesh_.x[2 * a], cy = mesh_.x[2 * c + 1] - mesh_.x[2 * a + 1];
+        const double cx = mesh_.x[2 * c] - mesh_.x[2 * a],
+                     cy = mesh_.x[2 * c + 1] - mesh_.x[2 * a + 1];
         if (nx * cx + ny * cy > 0) {
           nx = -nx;
           ny = -ny;
@@ -252,7 +270,8 @@ void FluidSolver::setup_boundary_conditions() {
   if (pin) {
     double best = std::numeric_limits<double>::infinity();
     for (long long n = 0; n < nn; ++n) {
-      double d = std::hypot(mesh_.x[2 * n] - cfg_.pin_point[0], mesh_.x[2 * n + 1] - cfg_.pin_point[1]);
+      double d =
+          std::hypot(mesh_.x[2 * n] - cfg_.pin_point[0], mesh_.x[2 * n + 1] - cfg_.pin_point[1]);
       if (d < best) {
         best = d;
         pinned_node_ = n;
@@ -295,8 +314,6 @@ void FluidSolver::setup_boundary_conditions() {
   data_.bc_values = Kokkos::View<double*, fdevice_t>("fluid::bc_values", vals.size());
   Kokkos::deep_copy(data_.bc_dofs, hd);
   Kokkos::deep_copy(data_.bc_values, hv);
-  // Column index of an owned dof == its overlap index (owned nodes come first in the
-  // column map, which is the overlap map).
   std::vector<lo_t> cols(dofs.size());
   auto colmap = graph_->getColMap();
   for (size_t k = 0; k < dofs.size(); ++k)
@@ -383,7 +400,8 @@ void FluidSolver::set_state(const std::function<void(double, double, double*)>& 
     double v[3];
     vp(mesh_.x[2 * (owned_begin_ + i)], mesh_.x[2 * (owned_begin_ + i) + 1], v);
     for (int c = 0; c < kDofs; ++c)
-      hx(kDofs * i + c, 0) = dirichlet_owned_[kDofs * i + c] ? dirichlet_value_[kDofs * i + c] : v[c];
+      hx(kDofs * i + c, 0) =
+          dirichlet_owned_[kDofs * i + c] ? dirichlet_value_[kDofs * i + c] : v[c];
   }
 }
 
@@ -405,6 +423,11 @@ void FluidSolver::assemble_system(double inv_dt, double inv_dt_pseudo, bool matr
   prm.matrix = matrix;
   xo_->doImport(*x_, *importer_, Tpetra::INSERT);
   assemble(data_, prm, *xo_, *xo_old_, matrix ? A_.get() : nullptr, *R_);
+  if (matrix) {
+    auto src = A_->getLocalMatrixDevice().values;
+    auto dst = Ac_->getLocalMatrixDevice().values;
+    Kokkos::deep_copy(dst, src);
+  }
 }
 
 double FluidSolver::residual_norm() const {
@@ -421,7 +444,8 @@ NonlinearStats FluidSolver::nonlinear_solve(double inv_dt, bool steady) {
     // Pseudo-transient continuation (switched evolution relaxation): the pseudo step
     // grows as the residual falls, so the last iterations are plain Newton.
     const double inv_pseudo =
-        ptc ? (it == 0 ? 1.0 / cfg_.pseudo_dt : st.residual / (cfg_.pseudo_dt * st.residual0)) : 0.0;
+        ptc ? (it == 0 ? 1.0 / cfg_.pseudo_dt : st.residual / (cfg_.pseudo_dt * st.residual0))
+            : 0.0;
     Teuchos::Time ta("assembly", true);
     assemble_system(inv_dt, inv_pseudo, true);
     const double r = residual_norm();
@@ -583,6 +607,28 @@ void FluidSolver::boundary_force(const std::string& group, double F[2]) const {
   // there (n out of the fluid); the body feels the opposite.
   F[0] = -F[0];
   F[1] = -F[1];
+}
+
+std::vector<double> FluidSolver::apply_jacobian(const std::vector<double>& x, bool steady) {
+  xo_old_->doImport(*x_old_, *importer_, Tpetra::INSERT);
+  assemble_system(steady ? 0.0 : 1.0 / cfg_.dt, 0.0, true);
+  mv_t in(owned_map_, 1), out(owned_map_, 1);
+  {
+    auto h = in.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (size_t i = 0; i < h.extent(0); ++i) h(i, 0) = x[kDofs * owned_begin_ + i];
+  }
+  Ac_->apply(in, out);
+  std::vector<int> counts(nranks_), displs(nranks_);
+  for (int r = 0; r < nranks_; ++r) {
+    counts[r] = static_cast<int>(kDofs * (mesh_.owned_begin[r + 1] - mesh_.owned_begin[r]));
+    displs[r] = static_cast<int>(kDofs * mesh_.owned_begin[r]);
+  }
+  std::vector<double> all(kDofs * mesh_.num_nodes()), mine(kDofs * num_owned_nodes());
+  auto h = out.getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (size_t i = 0; i < mine.size(); ++i) mine[i] = h(i, 0);
+  MPI_Allgatherv(mine.data(), static_cast<int>(mine.size()), MPI_DOUBLE, all.data(), counts.data(),
+                 displs.data(), MPI_DOUBLE, comm_);
+  return all;
 }
 
 double FluidSolver::time_assembly(bool matrix, int repeats) {

@@ -27,13 +27,13 @@
 namespace talus::fluid {
 
 struct NonlinearStats {
-  int iterations = 0;        // Newton / Picard iterations of the last solve
-  int linear_iterations = 0; // Krylov iterations summed over them
-  double residual0 = 0;      // |R| before the first iteration
-  double residual = 0;       // |R| after the last one
+  int iterations = 0;         // Newton / Picard iterations of the last solve
+  int linear_iterations = 0;  // Krylov iterations summed over them
+  double residual0 = 0;       // |R| before the first iteration
+  double residual = 0;        // |R| after the last one
   bool converged = false;
   double assembly_seconds = 0;
-  double solve_seconds = 0;   // linear set-up + solve
+  double solve_seconds = 0;         // linear set-up + solve
   double linear_setup_seconds = 0;  // preconditioner / factorisation
   double linear_solve_seconds = 0;  // Krylov iterations / triangular solves
   double achieved_tol = 0;          // last linear solve
@@ -85,6 +85,9 @@ class FluidSolver {
 
   const NonlinearStats& last_stats() const { return stats_; }
   long long num_elements_owned() const { return static_cast<long long>(elem_ids_.size()); }
+  // Jacobian at the current state applied to a global vector (3 per node), gathered:
+  // a check that assembly does not depend on the number of ranks.
+  std::vector<double> apply_jacobian(const std::vector<double>& x, bool steady);
   // One residual-only and one residual+matrix assembly, for benchmarks.
   double time_assembly(bool matrix, int repeats);
 
@@ -110,14 +113,18 @@ class FluidSolver {
   Teuchos::RCP<import_t> importer_;  // owned -> overlap
   Teuchos::RCP<graph_t> graph_;
   Teuchos::RCP<matrix_t> A_;
+  // Plain CrsMatrix on the owned rows (same graph, values copied after each assembly):
+  // what Belos, Ifpack2 and Amesos2 see. Amesos2's gather fails on the swapped
+  // owned/overlap state of an FECrsMatrix on more than one rank.
+  Teuchos::RCP<crs_t> Ac_;
   Teuchos::RCP<femv_t> R_;
-  Teuchos::RCP<mv_t> x_, x_old_;          // owned solution (now, previous time level)
-  Teuchos::RCP<mv_t> xo_, xo_old_;        // overlap copies
+  Teuchos::RCP<mv_t> x_, x_old_;    // owned solution (now, previous time level)
+  Teuchos::RCP<mv_t> xo_, xo_old_;  // overlap copies
   Teuchos::RCP<mv_t> rhs_, dx_;
   std::vector<double> porosity_owned_, porosity_old_owned_, source_owned_;
   AssemblyData data_;
-  std::vector<char> dirichlet_owned_;     // per owned dof
-  std::vector<double> dirichlet_value_;   // per owned dof
+  std::vector<char> dirichlet_owned_;    // per owned dof
+  std::vector<double> dirichlet_value_;  // per owned dof
   std::unique_ptr<LinearSolver> linear_;
   NonlinearStats stats_;
   bool has_pressure_level_ = false;

@@ -1,9 +1,9 @@
 #pragma once
 // Tpetra types of the fluid, taken from the Map defaults (OpenMP, Serial or CUDA node).
+#include <Tpetra_Assembly_Helpers.hpp>
 #include <Tpetra_FECrsGraph.hpp>
 #include <Tpetra_FECrsMatrix.hpp>
 #include <Tpetra_FEMultiVector.hpp>
-#include <Tpetra_Assembly_Helpers.hpp>
 #include <Tpetra_Import.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>

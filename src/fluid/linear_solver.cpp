@@ -7,8 +7,12 @@
 #include <BelosSolverFactory.hpp>
 #include <BelosTpetraAdapter.hpp>
 #include <Ifpack2_Factory.hpp>
+#include <Teuchos_DefaultMpiComm.hpp>
 #include <Teuchos_Time.hpp>
+#include <algorithm>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace talus::fluid {
 
@@ -25,6 +29,14 @@ struct LinearSolver::Impl {
   Teuchos::RCP<belos_t> krylov;
   Teuchos::RCP<Teuchos::ParameterList> belos_params;
   Teuchos::RCP<direct_t> direct;
+  // More than one rank: the matrix is first gathered onto rank 0 (all rows there, the
+  // identity column order), which Amesos2 then factors; its own gather of a matrix
+  // with an arbitrary column map gave wrong solves in 13.2.
+  Teuchos::RCP<const map_t> root_map;
+  Teuchos::RCP<import_t> to_root;
+  Teuchos::RCP<crs_t> A_root;
+  Teuchos::RCP<const map_t> self_map;  // rank 0: all rows, MPI_COMM_SELF
+  Teuchos::RCP<crs_t> A_self;
   bool direct_symbolic = false;
   bool initialized = false;
   double setup_seconds = 0;
@@ -56,10 +68,66 @@ void LinearSolver::update() {
   Teuchos::Time timer("setup", true);
   auto& I = *impl_;
   if (I.cfg.solver == "klu2") {
-    if (I.direct.is_null()) I.direct = Amesos2::create<crs_t, mv_t>("KLU2", I.A);
+    Teuchos::RCP<crs_t> M = I.A;
+    if (I.A->getComm()->getSize() > 1) {
+      if (I.root_map.is_null()) {
+        const auto n = I.A->getRowMap()->getGlobalNumElements();
+        const size_t mine = I.A->getComm()->getRank() == 0 ? n : 0;
+        I.root_map = Teuchos::rcp(new map_t(n, mine, 0, I.A->getComm()));
+        I.to_root = Teuchos::rcp(new import_t(I.A->getRowMap(), I.root_map));
+      }
+      I.A_root =
+          Tpetra::importAndFillCompleteCrsMatrix<crs_t>(I.A, *I.to_root, I.root_map, I.root_map);
+      if (I.A->getComm()->getRank() != 0) {
+        timer.stop();
+        I.setup_seconds = timer.totalElapsedTime();
+        return;
+      }
+      // Rank 0 alone factors a copy on MPI_COMM_SELF, columns renumbered by global id.
+      const auto n = I.root_map->getGlobalNumElements();
+      if (I.self_map.is_null()) {
+        auto self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
+        I.self_map = Teuchos::rcp(new map_t(n, 0, self));
+      }
+      auto lm = I.A_root->getLocalMatrixHost();
+      auto colmap = I.A_root->getColMap();
+      using rows_t = typename crs_t::local_graph_device_type::row_map_type::non_const_type;
+      using cols_t = typename crs_t::local_graph_device_type::entries_type::non_const_type;
+      using vals_t = typename crs_t::local_matrix_device_type::values_type::non_const_type;
+      rows_t rows("fluid::self_rows", lm.graph.row_map.extent(0));
+      cols_t cols("fluid::self_cols", lm.graph.entries.extent(0));
+      vals_t vals("fluid::self_vals", lm.values.extent(0));
+      auto hr = Kokkos::create_mirror_view(rows);
+      auto hc = Kokkos::create_mirror_view(cols);
+      auto hv = Kokkos::create_mirror_view(vals);
+      for (size_t i = 0; i < hr.extent(0); ++i) hr(i) = lm.graph.row_map(i);
+      for (size_t k = 0; k < hc.extent(0); ++k) {
+        hc(k) = static_cast<lo_t>(colmap->getGlobalElement(lm.graph.entries(k)));
+        hv(k) = lm.values(k);
+      }
+      // Sort each row by column (Amesos2 expects sorted rows).
+      for (size_t i = 0; i + 1 < hr.extent(0); ++i) {
+        std::vector<std::pair<lo_t, double>> row;
+        for (size_t k = hr(i); k < hr(i + 1); ++k) row.emplace_back(hc(k), hv(k));
+        std::sort(row.begin(), row.end());
+        for (size_t k = hr(i), j = 0; k < hr(i + 1); ++k, ++j) {
+          hc(k) = row[j].first;
+          hv(k) = row[j].second;
+        }
+      }
+      Kokkos::deep_copy(rows, hr);
+      Kokkos::deep_copy(cols, hc);
+      Kokkos::deep_copy(vals, hv);
+      I.A_self = Teuchos::rcp(new crs_t(I.self_map, I.self_map, rows, cols, vals));
+      I.A_self->fillComplete(I.self_map, I.self_map);
+      M = I.A_self;
+    }
+    if (I.direct.is_null()) I.direct = Amesos2::create<crs_t, mv_t>("KLU2", M);
     if (!I.direct_symbolic) {
       I.direct->symbolicFactorization();
       I.direct_symbolic = true;
+    } else if (M != I.A) {
+      I.direct->setA(M, Amesos2::SYMBFACT);  // same pattern, new values
     }
     I.direct->numericFactorization();
   } else if (I.cfg.preconditioner != "NONE" && I.cfg.preconditioner != "none") {
@@ -96,10 +164,39 @@ SolveStats LinearSolver::solve(const mv_t& b, mv_t& x) {
   auto X = Teuchos::rcpFromRef(x);
   auto B = Teuchos::rcpFromRef(b);
   if (I.cfg.solver == "klu2") {
-    I.direct->setX(X);
-    I.direct->setB(B);
-    I.direct->solve();
+    if (I.root_map.is_null()) {
+      I.direct->setX(X);
+      I.direct->setB(B);
+      I.direct->solve();
+    } else {
+      mv_t Xr(I.root_map, 1), Br(I.root_map, 1);
+      Br.doImport(b, *I.to_root, Tpetra::INSERT);
+      if (I.A->getComm()->getRank() == 0) {
+        auto Xs = Teuchos::rcp(new mv_t(I.self_map, 1));
+        auto Bs = Teuchos::rcp(new mv_t(I.self_map, 1));
+        {
+          auto hb = Br.getLocalViewHost(Tpetra::Access::ReadOnly);
+          auto hs = Bs->getLocalViewHost(Tpetra::Access::OverwriteAll);
+          Kokkos::deep_copy(hs, hb);
+        }
+        I.direct->setX(Xs);
+        I.direct->setB(Bs);
+        I.direct->solve();
+        auto hx = Xs->getLocalViewHost(Tpetra::Access::ReadOnly);
+        auto hr = Xr.getLocalViewHost(Tpetra::Access::OverwriteAll);
+        Kokkos::deep_copy(hr, hx);
+      }
+      x.doExport(Xr, *I.to_root, Tpetra::INSERT);
+    }
     st.iterations = 1;
+    // Relative residual of the direct solve, reported like Belos' achieved tolerance.
+    mv_t r(b.getMap(), 1);
+    I.A->apply(x, r);
+    r.update(1.0, b, -1.0);
+    Teuchos::Array<double> nr(1), nb(1);
+    r.norm2(nr());
+    b.norm2(nb());
+    st.achieved_tol = nb[0] > 0 ? nr[0] / nb[0] : 0.0;
   } else {
     auto problem = Teuchos::rcp(new problem_t(I.A, X, B));
     if (!I.prec.is_null()) problem->setRightPrec(I.prec);

@@ -59,7 +59,8 @@ void add_rectangle(const MeshSpec& s) {
   geo::synchronize();
   const std::pair<int, const char*> sides[] = {
       {bottom, "bottom"}, {right, "right"}, {top, "top"}, {left, "left"}};
-  for (auto& [c, name] : sides) gmsh::model::setPhysicalName(1, gmsh::model::addPhysicalGroup(1, {c}), name);
+  for (auto& [c, name] : sides)
+    gmsh::model::setPhysicalName(1, gmsh::model::addPhysicalGroup(1, {c}), name);
   gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, {surf}), "fluid");
   if (!s.structured && s.refine_h > 0.0) {
     namespace field = gmsh::model::mesh::field;

@@ -12,15 +12,15 @@
 namespace talus::fluid {
 
 struct Mesh {
-  std::vector<double> x;    // 2 per node
-  std::vector<long long> tri;  // 3 per triangle (node ids)
-  std::vector<std::string> group_names;          // boundary physical groups (dim 1)
+  std::vector<double> x;                            // 2 per node
+  std::vector<long long> tri;                       // 3 per triangle (node ids)
+  std::vector<std::string> group_names;             // boundary physical groups (dim 1)
   std::vector<std::vector<long long>> group_edges;  // 2 node ids per edge, per group
   std::vector<long long> owned_begin;  // node-id block of each rank: [begin[r], begin[r+1])
 
   long long num_nodes() const { return static_cast<long long>(x.size() / 2); }
   long long num_triangles() const { return static_cast<long long>(tri.size() / 3); }
-  int group(const std::string& name) const;  // -1 if absent
+  int group(const std::string& name) const;         // -1 if absent
   std::vector<long long> group_nodes(int g) const;  // sorted, unique
   int owner_of_node(long long n) const;
   int owner_of_triangle(long long t) const;

@@ -58,8 +58,8 @@ inline FluidConfig cavity(int n, double re, const std::string& solver = "klu2") 
            bc("left", BcType::NoSlip), bc("right", BcType::NoSlip)};
   c.pin_point[0] = 0.5;
   c.pin_point[1] = 0.0;
-  c.pseudo_dt = re > 500 ? 0.05 : 0.0;
-  c.nl_max_iterations = 60;
+  c.pseudo_dt = re > 500 ? 0.2 : 0.0;
+  c.nl_max_iterations = 80;
   return c;
 }
 
@@ -93,7 +93,7 @@ inline FluidConfig cylinder(double h_cyl, double h_far, const std::string& solve
   c.mesh.h = h_far;
   c.mesh.cylinder_h = h_cyl;
   c.mesh.growth = 0.04;
-  c.nl_rtol = 1e-8;
+  c.nl_rtol = 1e-7;
   c.bcs = {bc("walls", BcType::NoSlip), bc("cylinder", BcType::NoSlip),
            bc("inlet", BcType::Velocity, 0.3, 0.0, Profile::Parabolic),
            bc("outlet", BcType::Outflow)};

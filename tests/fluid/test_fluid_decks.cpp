@@ -12,7 +12,9 @@
 using namespace talus;
 
 namespace {
-std::string input(const std::string& name) { return std::string(TALUS_SOURCE_DIR) + "/inputs/" + name; }
+std::string input(const std::string& name) {
+  return std::string(TALUS_SOURCE_DIR) + "/inputs/" + name;
+}
 }  // namespace
 
 TEST(FluidDecks, EveryFluidDeckTranslates) {
@@ -41,8 +43,8 @@ TEST(FluidDecks, PoiseuilleRunWritesSummaryAndXdmf) {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   int size = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
-  const std::string dir = std::filesystem::temp_directory_path().string() + "/talus_fluid_deck_" +
-                          std::to_string(size);
+  const std::string dir =
+      std::filesystem::temp_directory_path().string() + "/talus_fluid_deck_" + std::to_string(size);
   if (rank == 0) std::filesystem::remove_all(dir);
   MPI_Barrier(MPI_COMM_WORLD);
   Deck d = load_deck(input("fluid_poiseuille.yaml"), {"fluid/mesh/cells=[16, 4]"});
@@ -53,7 +55,7 @@ TEST(FluidDecks, PoiseuilleRunWritesSummaryAndXdmf) {
   if (rank == 0) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/snapshots/fluid.xdmf"));
     EXPECT_TRUE(std::filesystem::exists(dir + "/snapshots/fluid_mesh.h5"));
-    EXPECT_TRUE(std::filesystem::exists(dir + "/snapshots/fluid_000001.h5"));
+    EXPECT_TRUE(std::filesystem::exists(dir + "/snapshots/fluid_000000.h5"));
     std::ifstream x(dir + "/snapshots/fluid.xdmf");
     std::stringstream ss;
     ss << x.rdbuf();

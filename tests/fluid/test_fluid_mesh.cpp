@@ -16,7 +16,8 @@ TEST(FluidMesh, StructuredRectangleHasFourSides) {
   Mesh m = generate_mesh_gmsh(s);
   EXPECT_EQ(m.num_nodes(), 45);
   EXPECT_EQ(m.num_triangles(), 64);
-  for (auto [name, edges] : {std::pair<const char*, size_t>{"bottom", 8}, {"right", 4}, {"top", 8}, {"left", 4}}) {
+  for (auto [name, edges] :
+       {std::pair<const char*, size_t>{"bottom", 8}, {"right", 4}, {"top", 8}, {"left", 4}}) {
     const int g = m.group(name);
     ASSERT_GE(g, 0) << name;
     EXPECT_EQ(m.group_edges[g].size(), 2 * edges) << name;

@@ -33,10 +33,11 @@ void compare(const FluidConfig& c, double tol) {
   const double du = std::max(max_difference(a, b, 0), max_difference(a, b, 1));
   const double dp = max_difference(a, b, 2);
   if (rank == 0)
-    std::printf("[ fluid    ] %s on %d ranks vs 1: max |du| %.2e, max |dp| %.2e (%d vs %d its, "
-                "%d vs %d linear)\n",
-                c.case_name.c_str(), size, du, dp, st.iterations, st1.iterations,
-                st.linear_iterations, st1.linear_iterations);
+    std::printf(
+        "[ fluid    ] %s on %d ranks vs 1: max |du| %.2e, max |dp| %.2e (%d vs %d its, "
+        "%d vs %d linear)\n",
+        c.case_name.c_str(), size, du, dp, st.iterations, st1.iterations, st.linear_iterations,
+        st1.linear_iterations);
   EXPECT_LT(du, tol);
   EXPECT_LT(dp, tol);
 }
@@ -56,4 +57,26 @@ TEST(FluidParallel, CavityKrylovSameOnAllRankCounts) {
 
 TEST(FluidParallel, ChannelWithPressureBoundarySameOnAllRankCounts) {
   compare(cases::poiseuille(6, "belos"), 1e-8);
+}
+
+// The assembled Jacobian does not depend on the number of ranks.
+TEST(FluidParallel, JacobianSameOnAllRankCounts) {
+  FluidConfig c = cases::cavity(8, 100, "belos");
+  FluidSolver world(c, MPI_COMM_WORLD), alone(c, MPI_COMM_SELF);
+  auto init = [](double x, double y, double* v) {
+    v[0] = std::sin(3 * x) * y;
+    v[1] = std::cos(2 * y) * x;
+    v[2] = x * y;
+  };
+  world.set_state(init);
+  alone.set_state(init);
+  std::vector<double> x(3 * world.mesh().num_nodes());
+  for (size_t i = 0; i < x.size(); ++i) x[i] = std::sin(0.37 * i);
+  auto a = world.apply_jacobian(x, true), b = alone.apply_jacobian(x, true);
+  double d = 0, m = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    d = std::max(d, std::abs(a[i] - b[i]));
+    m = std::max(m, std::abs(b[i]));
+  }
+  EXPECT_LT(d, 1e-12 * m);
 }

@@ -1,5 +1,5 @@
 # fault: a second top-level section beside talus: (a mis-indented section)
-# expect: not a valid YAML deck: .*multiple top-level
+# expect: line 6 .'nscd:'. is outside the top-level 'talus:' section
 talus:
   run:
     seed: 3
