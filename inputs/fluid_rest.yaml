@@ -12,6 +12,8 @@ talus:
     dt: 0.01
     end_time: 0.05
     solver: belos
+    belos:
+      "Convergence Tolerance": 1.0e-12
     mesh:
       type: rectangle
       h: 0.05

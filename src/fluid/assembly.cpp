@@ -31,7 +31,7 @@ struct ElementKernel {
 
   KOKKOS_INLINE_FUNCTION void operator()(const int e) const {
     lo_t n[3];
-    double xa[3][2], b[3][2], v[3][2], vn[3][2], p[3], phi[3], phin[3], f[3][2];
+    double xa[3][2], b[3][2], v[3][2], vn[3][2], p[3], phi[3], phin[3], f[3][2], kd[3][3];
     for (int a = 0; a < 3; ++a) {
       n[a] = d.elem_nodes(e, a);
       xa[a][0] = d.x(n[a], 0);
@@ -41,6 +41,7 @@ struct ElementKernel {
         vn[a][i] = s_old(kDofs * n[a] + i, 0);
         f[a][i] = d.source(n[a], i);
       }
+      for (int c = 0; c < 3; ++c) kd[a][c] = d.drag(n[a], c);
       p[a] = s(kDofs * n[a] + 2, 0);
       phi[a] = d.porosity(n[a]);
       phin[a] = d.porosity_old(n[a]);
@@ -93,6 +94,7 @@ struct ElementKernel {
       double N[3];
       for (int a = 0; a < 3; ++a) N[a] = (a == q) ? 2.0 / 3.0 : 1.0 / 6.0;
       double vq[2] = {0, 0}, vnq[2] = {0, 0}, fq[2] = {0, 0}, pq = 0, phq = 0, phnq = 0;
+      double Kq = 0, upq[2] = {0, 0};
       for (int a = 0; a < 3; ++a) {
         for (int i = 0; i < 2; ++i) {
           vq[i] += N[a] * v[a][i];
@@ -100,6 +102,9 @@ struct ElementKernel {
           fq[i] += N[a] * f[a][i];
         }
         pq += N[a] * p[a];
+        Kq += N[a] * kd[a][0];
+        upq[0] += N[a] * kd[a][1];
+        upq[1] += N[a] * kd[a][2];
         phq += N[a] * phi[a];
         phnq += N[a] * phin[a];
       }
@@ -113,7 +118,8 @@ struct ElementKernel {
       double rm[2], rgal[2];
       for (int i = 0; i < 2; ++i) {
         const double conv = rho * (G[i][0] * uq[0] + G[i][1] * uq[1] + vq[i] * divu);
-        rgal[i] = rho * (vq[i] - vnq[i]) * prm.inv_dt + conv - fq[i] - phq * rho * prm.g[i];
+        rgal[i] = rho * (vq[i] - vnq[i]) * prm.inv_dt + conv - fq[i] - phq * rho * prm.g[i] -
+                  Kq * (upq[i] - uq[i]);
         rm[i] = rgal[i] + P * gp[i];
       }
       double sig[2][2];
@@ -138,7 +144,7 @@ struct ElementKernel {
       // Jacobian.
       for (int bb = 0; bb < 3; ++bb) {
         // d r_M,i / d v_{bb,j} = Dd delta_ij + Dn_ij
-        const double Dd = rho * (N[bb] * prm.inv_dt + ub[bb] + divu * N[bb]);
+        const double Dd = rho * (N[bb] * prm.inv_dt + ub[bb] + divu * N[bb]) + Kq * N[bb] / phq;
         double gb[2];  // d(grad u)/d v_b: (grad N_b - N_b grad phi / phi) / phi
         for (int j = 0; j < 2; ++j) gb[j] = (b[bb][j] - N[bb] * gphi[j] / phq) / phq;
         double Dn[2][2];  // Newton part: (grad v) dv/phi and v d(div u)

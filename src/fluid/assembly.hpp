@@ -16,7 +16,9 @@ struct AssemblyData {
   Kokkos::View<double*, fdevice_t> porosity;      // phi at t^{n+1}
   Kokkos::View<double*, fdevice_t> porosity_old;  // phi at t^n
   Kokkos::View<double* [2], fdevice_t> source;    // momentum source f (N/m^3)
-  Kokkos::View<int*, fdevice_t> dirichlet;        // 1 if the overlap dof is Dirichlet
+  // Semi-implicit drag f_d = K (u_grain - v / phi): K (kg/m^3/s), u_grain (m/s).
+  Kokkos::View<double* [3], fdevice_t> drag;
+  Kokkos::View<int*, fdevice_t> dirichlet;  // 1 if the overlap dof is Dirichlet
   // Owned Dirichlet dofs and their values, applied once by the owner.
   Kokkos::View<lo_t*, fdevice_t> bc_dofs;
   Kokkos::View<lo_t*, fdevice_t> bc_cols;

@@ -150,6 +150,8 @@ void FluidSolver::setup() {
   data_.porosity = Kokkos::View<double*, fdevice_t>("fluid::porosity", no);
   data_.porosity_old = Kokkos::View<double*, fdevice_t>("fluid::porosity_old", no);
   data_.source = Kokkos::View<double* [2], fdevice_t>("fluid::source", no);
+  data_.drag = Kokkos::View<double* [3], fdevice_t>("fluid::drag", no);
+  drag_owned_.assign(3 * num_owned_nodes(), 0.0);
   Kokkos::deep_copy(data_.porosity, 1.0);
   Kokkos::deep_copy(data_.porosity_old, 1.0);
   porosity_owned_.assign(num_owned_nodes(), 1.0);
@@ -378,6 +380,28 @@ void FluidSolver::set_porosity(const std::function<double(double, double)>& phi)
   for (long long i = 0; i < num_owned_nodes(); ++i)
     v[i] = phi(mesh_.x[2 * (owned_begin_ + i)], mesh_.x[2 * (owned_begin_ + i) + 1]);
   set_porosity(v);
+}
+
+void FluidSolver::set_drag(const std::vector<double>& K, const std::vector<double>& u_grain) {
+  if (static_cast<long long>(K.size()) != num_owned_nodes() ||
+      static_cast<long long>(u_grain.size()) != 2 * num_owned_nodes())
+    throw std::invalid_argument("FluidSolver::set_drag: K per owned node, u_grain 2 per node");
+  mv_t own(owned_map_, 1), ovl(overlap_map_, 1);
+  {
+    auto h = own.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (long long i = 0; i < num_owned_nodes(); ++i) {
+      if (K[i] < 0.0) throw std::invalid_argument("FluidSolver::set_drag: K must be >= 0");
+      h(3 * i, 0) = drag_owned_[3 * i] = K[i];
+      h(3 * i + 1, 0) = drag_owned_[3 * i + 1] = u_grain[2 * i];
+      h(3 * i + 2, 0) = drag_owned_[3 * i + 2] = u_grain[2 * i + 1];
+    }
+  }
+  ovl.doImport(own, *importer_, Tpetra::INSERT);
+  auto hd = Kokkos::create_mirror_view(data_.drag);
+  auto h = ovl.getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (size_t i = 0; i < overlap_nodes_.size(); ++i)
+    for (int c = 0; c < 3; ++c) hd(i, c) = h(3 * i + c, 0);
+  Kokkos::deep_copy(data_.drag, hd);
 }
 
 void FluidSolver::set_momentum_source(const std::vector<double>& f) {

@@ -67,6 +67,9 @@ class FluidSolver {
   void set_porosity(const std::function<double(double, double)>& phi);
   void set_momentum_source(const std::vector<double>& f);  // 2 per owned node
   void set_momentum_source(const std::function<void(double, double, double*)>& f);
+  // Semi-implicit drag of the grains on the fluid, f_d = K (u_grain - v / phi), with the
+  // nodal coefficient K >= 0 (kg/m^3/s) and grain velocity (2 per node) on owned nodes.
+  void set_drag(const std::vector<double>& K, const std::vector<double>& u_grain);
   void set_state(const std::function<void(double, double, double*)>& vp);  // initial (vx, vy, p)
 
   // One backward-Euler step of length dt (porosity set for t + dt beforehand).
@@ -122,6 +125,7 @@ class FluidSolver {
   Teuchos::RCP<mv_t> xo_, xo_old_;  // overlap copies
   Teuchos::RCP<mv_t> rhs_, dx_;
   std::vector<double> porosity_owned_, porosity_old_owned_, source_owned_;
+  std::vector<double> drag_owned_;  // 3 per owned node: K, u_grain x, u_grain y
   AssemblyData data_;
   std::vector<char> dirichlet_owned_;    // per owned dof
   std::vector<double> dirichlet_value_;  // per owned dof

@@ -31,7 +31,11 @@ TEST(FluidDecks, EveryFluidDeckTranslates) {
   EXPECT_EQ(c.bcs.size(), 4u);
   EXPECT_EQ(c.bcs[2].profile, fluid::Profile::Parabolic);
   EXPECT_DOUBLE_EQ(c.bcs[2].velocity[0], 0.3);
-  EXPECT_EQ(c.ifpack2.get<int>("fact: iluk level-of-fill"), 2);
+  EXPECT_EQ(c.solver, "klu2");
+  // Free sublists reach Belos as written in the deck.
+  auto rest = fluid::config_from_deck(load_deck(input("fluid_rest.yaml")));
+  EXPECT_DOUBLE_EQ(rest.belos.get<double>("Convergence Tolerance"), 1e-12);
+  EXPECT_EQ(rest.pressure_form, fluid::PressureForm::Phase);
 }
 
 TEST(FluidDecks, UnknownFluidKeyIsRejected) {

@@ -124,3 +124,31 @@ TEST(FluidValidation, KovasznayConvergesAtExpectedRates) {
     }
   }
 }
+
+// Semi-implicit drag: a channel with slip walls and traction-free ends, fluid at rest,
+// uniform K and grain velocity U: one backward-Euler step gives the uniform
+// v = K U / (rho / dt + K / phi) exactly (the flow is P1 and r_M vanishes).
+TEST(FluidValidation, SemiImplicitDragStepIsExact) {
+  FluidConfig c = cases::poiseuille(4);
+  c.steady = false;
+  c.dt = 0.1;
+  c.density = 1000.0;
+  c.viscosity = 1e-3;
+  c.bcs = {cases::bc("bottom", BcType::Slip), cases::bc("top", BcType::Slip),
+           cases::bc("left", BcType::Outflow), cases::bc("right", BcType::Outflow)};
+  FluidSolver s(c, MPI_COMM_WORLD);
+  s.set_porosity([](double, double) { return 0.5; });
+  const long long n = s.num_owned_nodes();
+  const double K = 2000.0, U = 0.3, phi = 0.5;
+  std::vector<double> k(n, K), ug(2 * n, 0.0);
+  for (long long i = 0; i < n; ++i) ug[2 * i] = U;
+  s.set_drag(k, ug);
+  auto st = s.step(c.dt);
+  EXPECT_TRUE(st.converged);
+  const double v = K * U / (c.density / c.dt + K / phi);
+  const auto sol = s.gather_solution();
+  double err = 0;
+  for (size_t i = 0; i < sol.size(); i += 3)
+    err = std::max({err, std::abs(sol[i] - v), std::abs(sol[i + 1])});
+  EXPECT_LT(err, 1e-10 * v);
+}
