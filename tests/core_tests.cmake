@@ -30,3 +30,9 @@ add_test(NAME restart_equals_uninterrupted
          COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DDECK=${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_column.yaml
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/restart -P ${CMAKE_SOURCE_DIR}/tests/restart.cmake)
 set_tests_properties(restart_equals_uninterrupted PROPERTIES LABELS "regression" ENVIRONMENT "${TALUS_TEST_ENV}")
+
+# Runout grows with H0/L0 (two tiny columns).
+add_test(NAME runout_grows_with_aspect_ratio
+         COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DDECK=${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_column.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/runout -P ${CMAKE_SOURCE_DIR}/tests/runout_trend.cmake)
+set_tests_properties(runout_grows_with_aspect_ratio PROPERTIES LABELS "physics" ENVIRONMENT "${TALUS_TEST_ENV}")
