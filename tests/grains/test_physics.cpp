@@ -112,6 +112,31 @@ TEST(Stack, ColumnOfDisksStaysAtRestAndCarriesTheWeightAbove) {
   }
 }
 
+// The relaxed Jacobi variant reaches the same static solution as Gauss-Seidel.
+TEST(Stack, JacobiVariantCarriesTheSameWeights) {
+  const int n = 6;
+  const double r = 0.01, rho = 1000.0, m = rho * M_PI * r * r;
+  auto s = settings(0, -g, 0.9, 0.3);
+  s.solver = "jacobi";
+  s.relaxation = 0.5;
+  Engine e(s);
+  std::vector<BodySpec> b;
+  for (int i = 0; i < n; ++i) b.push_back(line(0.0, r + 2 * r * i, 1, r, 0.0, rho));
+  e.build(b, {{-1.0, 0.0, 1.0, 0.0, 1, false}});
+  const double dt = 1e-3;
+  for (int i = 0; i < 200; ++i) e.step(dt);
+  auto R = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.contacts.impulse);
+  auto cb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.contacts.body);
+  ASSERT_EQ(e.contacts.n, n);
+  for (int k = 0; k < e.contacts.n; ++k) {
+    int below = cb(k, 0) < 0 ? 0 : cb(k, 1);
+    double weight = (n - below) * m * g;
+    EXPECT_NEAR(R(k, 0) / dt, weight, 1e-6 * weight) << "contact " << k;
+  }
+  auto h = read(e);
+  EXPECT_LT(std::fabs(h.y[n - 1] - (r + 2 * r * (n - 1))), 1e-9);
+}
+
 TEST(Collision, HeadOnInelasticClustersConserveMomentum) {
   Engine e(settings(0, 0, 0.9, 0.3));
   const double r = 0.01;
