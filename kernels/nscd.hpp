@@ -251,8 +251,11 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
   if (gs) {
     colouring.run(b, c, inc);
     st.colours = colouring.ncolours;
-    auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), colouring.colour_start);
-    colour_lo_.assign(h.data(), h.data() + colouring.ncolours + 1);
+    // Only the ncolours + 1 offsets cross to the host, into a vector kept across steps.
+    colour_lo_.resize(colouring.ncolours + 1);
+    Kokkos::View<int*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>> lo(colour_lo_.data(),
+                                                                                       colour_lo_.size());
+    Kokkos::deep_copy(lo, Kokkos::subview(colouring.colour_start, Kokkos::make_pair(0, colouring.ncolours + 1)));
   }
   if (int(v_prev.extent(0)) != b.n) v_prev = vec3_v("Nscd::v_prev", b.n);
   for (int it = 1; it <= max_iterations; ++it) {

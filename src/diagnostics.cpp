@@ -114,11 +114,10 @@ Fabric fabric(const HostState& s, const std::vector<char>& mask, int bins) {
   sxx /= f.count;
   sxy /= f.count;
   syy /= f.count;
-  double mean = 0.5 * (sxx + syy), dev = std::sqrt(0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy);
+  double dev = std::sqrt(0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy);  // (S1 - S2) / 2
   f.anisotropy = 2.0 * (2.0 * dev);  // S1 - S2 = 2 dev
   f.theta_star = 0.5 * std::atan2(2 * sxy, sxx - syy) * 180.0 / M_PI;
   if (f.theta_star <= -90) f.theta_star += 180;
-  (void)mean;
   for (auto& h : f.histogram) h /= f.count;
   return f;
 }
