@@ -129,17 +129,21 @@ void Engine::build(const std::vector<BodySpec>& specs, const std::vector<Segment
   Kokkos::deep_copy(segments.active, act);
   Kokkos::deep_copy(segments.gate, gate);
 
-  // Materials: 0 grain, 1 wall.
   materials.n = 2;
   materials.mu = real_v("Materials::mu", 4);
-  auto mu = Kokkos::create_mirror_view(materials.mu);
-  mu(0) = settings.mu_grain;
-  mu(1) = mu(2) = mu(3) = settings.mu_wall;
-  Kokkos::deep_copy(materials.mu, mu);
+  set_friction(settings.mu_grain, settings.mu_wall);
 
   contacts = Contacts();
   warm.n = 0;
   refresh_disks(bodies, disks);
+}
+
+// Materials: 0 grain, 1 wall; the pair table is indexed by m_i * n + m_j.
+void Engine::set_friction(double mu_grain, double mu_wall) {
+  auto mu = Kokkos::create_mirror_view(materials.mu);
+  mu(0) = mu_grain;
+  mu(1) = mu(2) = mu(3) = mu_wall;
+  Kokkos::deep_copy(materials.mu, mu);
 }
 
 void Engine::set_rotation_frozen(bool frozen) {

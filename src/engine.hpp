@@ -52,6 +52,7 @@ class Engine {
   StepStats step(double dt);  // one step, sub-stepped when grains move fast
   void set_rotation_frozen(bool frozen);  // all movable bodies
   void set_segment_active(int k, bool active);
+  void set_friction(double mu_grain, double mu_wall);  // grain-grain, grain-wall
 
   Bodies bodies;
   Disks disks;

@@ -79,6 +79,10 @@ void register_grain_schema(Schema& s) {
   s.num("column/theta0", 0.0, "main initial orientation for 'oriented' (degrees)", -90.0, 90.0);
   s.num("column/theta_spread", 0.0, "uniform spread around theta0 (degrees)", 0.0, 180.0);
   s.num("column/floor_length", 0.0, "floor length to the right of the gate, 0 for automatic (m)", 0.0, 1e3);
+  s.num("column/preparation_friction", 0.0,
+        "grain-grain and grain-wall friction while the sample is made (deposit and settling); 0 packs "
+        "densely (porosity ~0.24, as the paper's samples); the collapse uses physics/friction_*",
+        0.0, 10.0);
   s.num("column/settle_ke", 1e-5, "a settling stage ends when E_k/(M g d) is below this", 1e-14, 1.0);
   s.num("column/settle_max_time", 2.0, "longest time of one settling stage (s)", 1e-3, 1e3);
   s.num("column/rest_ke", 1e-5, "the collapse ends when E_k/(M g d) is below this (after t > tau)",

@@ -116,7 +116,7 @@ std::string sample_key(const Deck& deck) {
   os.precision(17);
   for (const char* k : {"column/width", "column/aspect_ratio", "column/disk_diameter", "column/polydispersity",
                         "column/four_disk_fraction", "column/theta0", "column/theta_spread", "column/settle_ke",
-                        "column/settle_max_time", "column/floor_length", "physics/density", "physics/friction_grain",
+                        "column/settle_max_time", "column/floor_length", "column/preparation_friction", "physics/density", "physics/friction_grain",
                         "physics/friction_wall", "nscd/dt", "nscd/tol", "nscd/alert", "nscd/substep_fraction"})
     os << deck.num(k) << ";";
   os << deck.text("column/orientation") << ";" << deck.integer("run/seed") << ";" << deck.text("nscd/solver") << ";"
@@ -229,12 +229,19 @@ int run_column(Simulation& sim, bool restart) {
     sim.stage_marks[0] = 0;
     sim.start();
   }
+  // A checkpoint with the collapse stage was written after the release (the release
+  // itself writes none): never release twice.
+  const bool in_collapse = resumed && sim.stage == kCollapse;
+  // Samples are made with their own friction (dense packing), collapses with the physics one.
+  const double mu_prep = deck.num("column/preparation_friction");
+  if (!in_collapse) sim.engine.set_friction(mu_prep, mu_prep);
   if (sim.stage == kDeposit) {
     out.log("deposit: " + std::to_string(col.grains.size()) + " artificial disks of the grains' lengths");
     if (!settle(kDeposit, "deposit")) return 3;
     auto s = host_state(sim.engine);
     auto grains = replace_by_grains(deck, col, s);
     sim.engine.build(grains, box(col));
+    sim.engine.set_friction(mu_prep, mu_prep);
     sim.stage = kSettleFrozen;
     sim.stage_marks[0] = sim.time;
   }
@@ -251,7 +258,7 @@ int run_column(Simulation& sim, bool restart) {
     sim.stage = kSettleFree + 1;
   }
   auto s0 = host_state(sim.engine);
-  if (sim.stage == kSettleFree + 1) {
+  if (sim.stage == kSettleFree + 1 && !in_collapse) {
     // Measure the column: mean top height over the column width, porosity.
     auto top = profile(s0, col.L0, std::max(4, int(col.L0 / col.mean_length)));
     double H0 = 0;
@@ -260,6 +267,8 @@ int run_column(Simulation& sim, bool restart) {
     for (double r : s0.dr) solid += M_PI * r * r;
     sim.stage_marks[2] = H0;
     sim.stage_marks[3] = 1.0 - solid / (col.L0 * H0);
+    if (out.writer()) save_sample(out.path("sample.h5"), sim.engine);  // the released column
+    sim.engine.set_friction(sim.engine.settings.mu_grain, sim.engine.settings.mu_wall);
     sim.engine.set_segment_active(2, false);  // release: remove the right wall
     sim.stage = kCollapse;
     sim.stage_marks[1] = sim.time;
@@ -271,12 +280,12 @@ int run_column(Simulation& sim, bool restart) {
   const double t_release = sim.stage_marks[1], H0 = sim.stage_marks[2];
   const double g = std::hypot(sim.engine.settings.gx, sim.engine.settings.gy);
   const double tau = std::sqrt(2 * H0 / g);
-  // Reference positions for "moving grains": the released column. On a restart in
-  // the collapse these come from the sample file when it exists.
+  // Reference positions for "moving grains": the released column, which a restart in
+  // the collapse reads back from the run's sample.h5.
   auto ref = s0;
-  if (resumed && std::filesystem::exists(sample_path)) {
+  if (in_collapse) {
     Engine tmp(sim.engine.settings);
-    tmp.build(load_sample(sample_path, deck.num("physics/density")), box(col));
+    tmp.build(load_sample(out.path("sample.h5"), deck.num("physics/density")), box(col));
     ref = host_state(tmp);
   }
   x_release = ref.bx;

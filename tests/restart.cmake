@@ -3,12 +3,21 @@ execute_process(COMMAND ${TALUS} run ${DECK} --out ${OUT}_full --quiet RESULT_VA
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "uninterrupted run failed (${rc}): ${o}${e}")
 endif()
-foreach(stop 900 2600)  # once in the sample stages, once in the collapse
+# Stop once in the sample stages and once late in the collapse (90 % of the steps).
+file(READ ${OUT}_full/summary.json s)
+string(REGEX MATCH "\"steps\": ([0-9]+)" m "${s}")
+math(EXPR late "${CMAKE_MATCH_1} * 9 / 10")
+foreach(stop 900 ${late})
   file(REMOVE_RECURSE ${OUT}_${stop})
   execute_process(COMMAND ${TALUS} run ${DECK} --out ${OUT}_${stop} --quiet --set run/max_steps=${stop}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
   if(NOT rc EQUAL 3 OR NOT EXISTS ${OUT}_${stop}/checkpoint.h5)
     message(FATAL_ERROR "the stopped run should exit 3 with a checkpoint (got ${rc}): ${o}${e}")
+  endif()
+  file(READ ${OUT}_${stop}/log.txt log)
+  string(FIND "${log}" "release at" released)
+  if(stop EQUAL late AND released EQUAL -1)
+    message(FATAL_ERROR "the run stopped after ${stop} steps should be in the collapse")
   endif()
   execute_process(COMMAND ${TALUS} run ${DECK} --out ${OUT}_${stop} --quiet --restart
                   RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)

@@ -12,6 +12,8 @@
 // The Jacobian freezes tau and the advecting velocity of the SUPG test function; the
 // convection (both terms of the conservative form) is linearised exactly when `newton`
 // (Picard/Oseen otherwise).
+// Orthogonal subscales (Codina 2000): SUPG and PSPG see r_M - Pi_h(r_M), Pi_h the
+// lumped-mass L2 projection onto P1 nodes (project_residual), lagged in the Jacobian.
 #include "fluid/assembly.hpp"
 
 namespace talus::fluid {
@@ -22,6 +24,96 @@ using local_matrix_t = matrix_t::local_matrix_device_type;
 using view2_t = Kokkos::View<double**, Kokkos::LayoutLeft, fdevice_t>;
 using cview2_t = Kokkos::View<const double**, Kokkos::LayoutLeft, fdevice_t>;
 
+// Nodal values and element-constant gradients of one triangle.
+struct Element {
+  lo_t n[3];
+  double b[3][2], v[3][2], vn[3][2], p[3], phi[3], phin[3], f[3][2], kd[3][3];
+  double area;
+  double G[2][2], gp[2], gphi[2];  // grad v, grad p, grad phi
+};
+
+KOKKOS_INLINE_FUNCTION void gather(const AssemblyData& d, const cview2_t& s, const cview2_t& s_old,
+                                   const int e, Element& el) {
+  double xa[3][2];
+  for (int a = 0; a < 3; ++a) {
+    const lo_t n = el.n[a] = d.elem_nodes(e, a);
+    xa[a][0] = d.x(n, 0);
+    xa[a][1] = d.x(n, 1);
+    for (int i = 0; i < 2; ++i) {
+      el.v[a][i] = s(kDofs * n + i, 0);
+      el.vn[a][i] = s_old(kDofs * n + i, 0);
+      el.f[a][i] = d.source(n, i);
+    }
+    for (int c = 0; c < 3; ++c) el.kd[a][c] = d.drag(n, c);
+    el.p[a] = s(kDofs * n + 2, 0);
+    el.phi[a] = d.porosity(n);
+    el.phin[a] = d.porosity_old(n);
+  }
+  const double det =
+      (xa[1][0] - xa[0][0]) * (xa[2][1] - xa[0][1]) - (xa[2][0] - xa[0][0]) * (xa[1][1] - xa[0][1]);
+  el.area = 0.5 * (det > 0 ? det : -det);
+  for (int a = 0; a < 3; ++a) {
+    const int a1 = (a + 1) % 3, a2 = (a + 2) % 3;
+    el.b[a][0] = (xa[a1][1] - xa[a2][1]) / det;
+    el.b[a][1] = (xa[a2][0] - xa[a1][0]) / det;
+  }
+  for (int i = 0; i < 2; ++i) {
+    el.gp[i] = el.gphi[i] = 0.0;
+    for (int j = 0; j < 2; ++j) el.G[i][j] = 0.0;
+  }
+  for (int a = 0; a < 3; ++a)
+    for (int j = 0; j < 2; ++j) {
+      for (int i = 0; i < 2; ++i) el.G[i][j] += el.v[a][i] * el.b[a][j];
+      el.gp[j] += el.p[a] * el.b[a][j];
+      el.gphi[j] += el.phi[a] * el.b[a][j];
+    }
+}
+
+// Fields at one of the three quadrature points (mid-way to the vertices, weight |K|/3),
+// with the Galerkin part rgal and the whole strong residual rm of the momentum equation.
+struct QuadPoint {
+  double N[3];
+  double vq[2], pq, phq, Kq;
+  double uq[2], gu[2][2];  // interstitial velocity and grad(v / phi)
+  double divu, dphi, P;    // div u (conservative form only), dphi/dt, pressure factor
+  double rgal[2], rm[2];
+};
+
+KOKKOS_INLINE_FUNCTION void evaluate(const Element& el, const AssemblyParams& prm, const int q,
+                                     QuadPoint& qp) {
+  const double rho = prm.rho;
+  double vnq[2] = {0, 0}, fq[2] = {0, 0}, phnq = 0, upq[2] = {0, 0};
+  qp.vq[0] = qp.vq[1] = qp.pq = qp.phq = qp.Kq = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double N = qp.N[a] = (a == q) ? 2.0 / 3.0 : 1.0 / 6.0;
+    for (int i = 0; i < 2; ++i) {
+      qp.vq[i] += N * el.v[a][i];
+      vnq[i] += N * el.vn[a][i];
+      fq[i] += N * el.f[a][i];
+    }
+    qp.pq += N * el.p[a];
+    qp.Kq += N * el.kd[a][0];
+    upq[0] += N * el.kd[a][1];
+    upq[1] += N * el.kd[a][2];
+    qp.phq += N * el.phi[a];
+    phnq += N * el.phin[a];
+  }
+  const double phq = qp.phq;
+  qp.uq[0] = qp.vq[0] / phq;
+  qp.uq[1] = qp.vq[1] / phq;
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) qp.gu[i][j] = (el.G[i][j] - qp.uq[i] * el.gphi[j]) / phq;
+  qp.divu = prm.conservative ? qp.gu[0][0] + qp.gu[1][1] : 0.0;
+  qp.dphi = (phq - phnq) * prm.inv_dt;
+  qp.P = prm.phase_pressure ? phq : 1.0;
+  for (int i = 0; i < 2; ++i) {
+    const double conv = rho * (el.G[i][0] * qp.uq[0] + el.G[i][1] * qp.uq[1] + qp.vq[i] * qp.divu);
+    qp.rgal[i] = rho * (qp.vq[i] - vnq[i]) * prm.inv_dt + conv - fq[i] - phq * rho * prm.g[i] -
+                 qp.Kq * (upq[i] - qp.uq[i]);
+    qp.rm[i] = qp.rgal[i] + qp.P * el.gp[i];
+  }
+}
+
 struct ElementKernel {
   AssemblyData d;
   AssemblyParams prm;
@@ -30,44 +122,19 @@ struct ElementKernel {
   local_matrix_t A;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int e) const {
-    lo_t n[3];
-    double xa[3][2], b[3][2], v[3][2], vn[3][2], p[3], phi[3], phin[3], f[3][2], kd[3][3];
-    for (int a = 0; a < 3; ++a) {
-      n[a] = d.elem_nodes(e, a);
-      xa[a][0] = d.x(n[a], 0);
-      xa[a][1] = d.x(n[a], 1);
-      for (int i = 0; i < 2; ++i) {
-        v[a][i] = s(kDofs * n[a] + i, 0);
-        vn[a][i] = s_old(kDofs * n[a] + i, 0);
-        f[a][i] = d.source(n[a], i);
-      }
-      for (int c = 0; c < 3; ++c) kd[a][c] = d.drag(n[a], c);
-      p[a] = s(kDofs * n[a] + 2, 0);
-      phi[a] = d.porosity(n[a]);
-      phin[a] = d.porosity_old(n[a]);
-    }
-    const double det = (xa[1][0] - xa[0][0]) * (xa[2][1] - xa[0][1]) -
-                       (xa[2][0] - xa[0][0]) * (xa[1][1] - xa[0][1]);
-    const double area = 0.5 * (det > 0 ? det : -det);
-    for (int a = 0; a < 3; ++a) {
-      const int a1 = (a + 1) % 3, a2 = (a + 2) % 3;
-      b[a][0] = (xa[a1][1] - xa[a2][1]) / det;
-      b[a][1] = (xa[a2][0] - xa[a1][0]) / det;
-    }
-    // Element-constant gradients.
-    double G[2][2] = {{0, 0}, {0, 0}}, gp[2] = {0, 0}, gphi[2] = {0, 0};
-    for (int a = 0; a < 3; ++a)
-      for (int j = 0; j < 2; ++j) {
-        for (int i = 0; i < 2; ++i) G[i][j] += v[a][i] * b[a][j];
-        gp[j] += p[a] * b[a][j];
-        gphi[j] += phi[a] * b[a][j];
-      }
+    Element el;
+    gather(d, s, s_old, e, el);
+    const lo_t* n = el.n;
+    const double(*b)[2] = el.b;
+    const double(*G)[2] = el.G;
+    const double* gphi = el.gphi;
+    const double area = el.area;
     const double divv = G[0][0] + G[1][1];
 
     // Stabilisation parameters from centroid values.
     const double rho = prm.rho, nu = prm.eta / prm.rho;
-    double uc[2], phic = (phi[0] + phi[1] + phi[2]) / 3.0;
-    for (int i = 0; i < 2; ++i) uc[i] = (v[0][i] + v[1][i] + v[2][i]) / (3.0 * phic);
+    double uc[2], phic = (el.phi[0] + el.phi[1] + el.phi[2]) / 3.0;
+    for (int i = 0; i < 2; ++i) uc[i] = (el.v[0][i] + el.v[1][i] + el.v[2][i]) / (3.0 * phic);
     const double umag = Kokkos::Experimental::sqrt(uc[0] * uc[0] + uc[1] * uc[1]);
     const double h = Kokkos::Experimental::sqrt(2.0 * area);
     double sum_ub = 0.0;
@@ -91,40 +158,22 @@ struct ElementKernel {
 
     const double w = area / 3.0;
     for (int q = 0; q < 3; ++q) {
-      double N[3];
-      for (int a = 0; a < 3; ++a) N[a] = (a == q) ? 2.0 / 3.0 : 1.0 / 6.0;
-      double vq[2] = {0, 0}, vnq[2] = {0, 0}, fq[2] = {0, 0}, pq = 0, phq = 0, phnq = 0;
-      double Kq = 0, upq[2] = {0, 0};
-      for (int a = 0; a < 3; ++a) {
-        for (int i = 0; i < 2; ++i) {
-          vq[i] += N[a] * v[a][i];
-          vnq[i] += N[a] * vn[a][i];
-          fq[i] += N[a] * f[a][i];
-        }
-        pq += N[a] * p[a];
-        Kq += N[a] * kd[a][0];
-        upq[0] += N[a] * kd[a][1];
-        upq[1] += N[a] * kd[a][2];
-        phq += N[a] * phi[a];
-        phnq += N[a] * phin[a];
-      }
-      const double uq[2] = {vq[0] / phq, vq[1] / phq};
-      double gu[2][2];  // grad(v / phi)
-      for (int i = 0; i < 2; ++i)
-        for (int j = 0; j < 2; ++j) gu[i][j] = (G[i][j] - uq[i] * gphi[j]) / phq;
-      const double divu = prm.conservative ? gu[0][0] + gu[1][1] : 0.0;
-      const double dphi = (phq - phnq) * prm.inv_dt;
-      const double P = prm.phase_pressure ? phq : 1.0;
-      double rm[2], rgal[2];
-      for (int i = 0; i < 2; ++i) {
-        const double conv = rho * (G[i][0] * uq[0] + G[i][1] * uq[1] + vq[i] * divu);
-        rgal[i] = rho * (vq[i] - vnq[i]) * prm.inv_dt + conv - fq[i] - phq * rho * prm.g[i] -
-                  Kq * (upq[i] - uq[i]);
-        rm[i] = rgal[i] + P * gp[i];
-      }
+      QuadPoint qp;
+      evaluate(el, prm, q, qp);
+      const double* N = qp.N;
+      const double* uq = qp.uq;
+      const double* vq = qp.vq;
+      const double phq = qp.phq, pq = qp.pq, Kq = qp.Kq, P = qp.P;
+      const double divu = qp.divu, dphi = qp.dphi;
+      const double* rgal = qp.rgal;
+      // Residual seen by SUPG and PSPG: r_M, or its part orthogonal to the P1 space.
+      double rm[2] = {qp.rm[0], qp.rm[1]};
+      if (prm.orthogonal)
+        for (int a = 0; a < 3; ++a)
+          for (int i = 0; i < 2; ++i) rm[i] -= N[a] * d.projection(kDofs * n[a] + i);
       double sig[2][2];
       for (int i = 0; i < 2; ++i)
-        for (int j = 0; j < 2; ++j) sig[i][j] = prm.eta * phq * (gu[i][j] + gu[j][i]);
+        for (int j = 0; j < 2; ++j) sig[i][j] = prm.eta * phq * (qp.gu[i][j] + qp.gu[j][i]);
       double ub[3];
       for (int a = 0; a < 3; ++a) ub[a] = uq[0] * b[a][0] + uq[1] * b[a][1];
 
@@ -195,6 +244,32 @@ struct ElementKernel {
   }
 };
 
+// Sums (N_a, r_M) into dofs 3a, 3a+1 and the lumped mass (N_a, 1) into dof 3a+2.
+struct ProjectionKernel {
+  AssemblyData d;
+  AssemblyParams prm;
+  cview2_t s, s_old;
+  view2_t r;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int e) const {
+    Element el;
+    gather(d, s, s_old, e, el);
+    const double w = el.area / 3.0;
+    double Re[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    for (int q = 0; q < 3; ++q) {
+      QuadPoint qp;
+      evaluate(el, prm, q, qp);
+      for (int a = 0; a < 3; ++a) {
+        Re[a][0] += w * qp.N[a] * qp.rm[0];
+        Re[a][1] += w * qp.N[a] * qp.rm[1];
+        Re[a][2] += w * qp.N[a];
+      }
+    }
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 3; ++c) Kokkos::atomic_add(&r(kDofs * el.n[a] + c, 0), Re[a][c]);
+  }
+};
+
 }  // namespace
 
 void assemble(const AssemblyData& data, const AssemblyParams& params, const mv_t& state,
@@ -248,6 +323,38 @@ void assemble(const AssemblyData& data, const AssemblyParams& params, const mv_t
   }
   if (A) A->endAssembly();
   R.endAssembly();
+}
+
+}  // namespace talus::fluid
+
+namespace talus::fluid {
+
+void project_residual(const AssemblyData& data, const AssemblyParams& params, const mv_t& state,
+                      const mv_t& state_old, femv_t& P) {
+  P.beginAssembly();
+  P.putScalar(0.0);
+  {
+    ProjectionKernel k;
+    k.d = data;
+    k.prm = params;
+    k.s = state.getLocalViewDevice(Tpetra::Access::ReadOnly);
+    k.s_old = state_old.getLocalViewDevice(Tpetra::Access::ReadOnly);
+    k.r = P.getLocalViewDevice(Tpetra::Access::ReadWrite);
+    const int ne = static_cast<int>(data.elem_nodes.extent(0));
+    Kokkos::parallel_for("fluid::project_residual", Kokkos::RangePolicy<fexec_t>(0, ne), k);
+    Kokkos::fence();
+  }
+  P.endAssembly();  // shared nodes summed on their owners: whole patches, then divide
+  auto p = P.getLocalViewDevice(Tpetra::Access::ReadWrite);
+  const int nn = static_cast<int>(p.extent(0)) / kDofs;
+  Kokkos::parallel_for(
+      "fluid::divide_lumped_mass", Kokkos::RangePolicy<fexec_t>(0, nn), KOKKOS_LAMBDA(const int i) {
+        const double m = p(kDofs * i + 2, 0);
+        p(kDofs * i, 0) /= m;
+        p(kDofs * i + 1, 0) /= m;
+        p(kDofs * i + 2, 0) = 0.0;  // the pressure dof carries no projection
+      });
+  Kokkos::fence();
 }
 
 }  // namespace talus::fluid

@@ -24,6 +24,8 @@ struct AssemblyData {
   Kokkos::View<lo_t*, fdevice_t> bc_cols;
   Kokkos::View<double*, fdevice_t> bc_values;
   Kokkos::View<double*, fdevice_t> traction;  // owned dofs: weak boundary residual
+  // Overlap dofs: lumped L2 projection Pi_h(r_M) at 3 n, 3 n + 1 (read if orthogonal).
+  Kokkos::View<double*, fdevice_t> projection;
 };
 
 struct AssemblyParams {
@@ -37,7 +39,8 @@ struct AssemblyParams {
   bool newton = true;
   bool phase_pressure = false;
   bool conservative = true;
-  bool matrix = true;  // false: residual only
+  bool orthogonal = false;  // SUPG/PSPG see r_M - Pi_h(r_M) (Pi_h lagged in the Jacobian)
+  bool matrix = true;       // false: residual only
 };
 
 // Assembles into `A` (if params.matrix) and into column 0 (with boundary conditions)
@@ -46,5 +49,11 @@ struct AssemblyParams {
 // Returns the number of elements assembled.
 void assemble(const AssemblyData& data, const AssemblyParams& params, const mv_t& state,
               const mv_t& state_old, matrix_t* A, femv_t& R);
+
+// Lumped-mass L2 projection of the strong momentum residual onto the P1 nodes,
+// Pi_a = (N_a, r_M) / (N_a, 1), into dofs 3 a and 3 a + 1 of the owned vector `P`
+// (one column; dof 3 a + 2 is set to 0). Every element counts, Dirichlet nodes too.
+void project_residual(const AssemblyData& data, const AssemblyParams& params, const mv_t& state,
+                      const mv_t& state_old, femv_t& P);
 
 }  // namespace talus::fluid

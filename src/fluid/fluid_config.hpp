@@ -48,6 +48,9 @@ struct BoundaryCondition {
 // in any porosity field is then exactly hydrostatic.
 enum class PressureForm { Total, Phase };
 enum class Convection { Conservative, Advective };
+// Residual seen by SUPG and PSPG: the full strong residual r_M (None), or its part
+// orthogonal to the P1 space, r_M - Pi_h(r_M) (Orthogonal subscales, Codina 2000).
+enum class SubscaleProjection { None, Orthogonal };
 
 struct FluidConfig {
   std::string case_name = "none";
@@ -69,6 +72,7 @@ struct FluidConfig {
   double c_pspg = 1.0;
   double c_lsic = 1.0;
   double c_visc = 12.0;  // tau viscous limit h^2 / (c_visc nu)
+  SubscaleProjection projection = SubscaleProjection::None;
   PressureForm pressure_form = PressureForm::Total;
   Convection convection = Convection::Conservative;
 

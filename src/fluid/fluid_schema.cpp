@@ -49,6 +49,10 @@ void register_fluid_schema(Schema& s) {
   s.num("fluid/stabilization/viscous", 12.0,
         "c in the viscous limit tau = h^2 / (c nu) (12: Franca-Frey m_k = 1/3 for P1)", 0.0,
         1000.0);
+  s.text("fluid/stabilization/projection", "none",
+         "residual in SUPG/PSPG: none (full r_M) or orthogonal (r_M minus its lumped L2 "
+         "projection on P1, Codina 2000; lagged, updated every nonlinear iteration)",
+         {"none", "orthogonal"});
 
   s.text("fluid/solver", "belos", "linear solver: Belos Krylov + Ifpack2, or Amesos2 KLU2 (direct)",
          {"belos", "klu2"});
@@ -155,6 +159,9 @@ FluidConfig config_from_deck(const Deck& deck) {
   c.c_pspg = deck.num("fluid/stabilization/pspg");
   c.c_lsic = deck.num("fluid/stabilization/lsic");
   c.c_visc = deck.num("fluid/stabilization/viscous");
+  c.projection = deck.text("fluid/stabilization/projection") == "orthogonal"
+                     ? SubscaleProjection::Orthogonal
+                     : SubscaleProjection::None;
   c.solver = deck.text("fluid/solver");
   c.krylov = deck.text("fluid/krylov");
   c.preconditioner = deck.text("fluid/preconditioner");

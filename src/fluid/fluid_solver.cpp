@@ -120,6 +120,11 @@ void FluidSolver::setup() {
   dx_ = Teuchos::rcp(new mv_t(owned_map_, 1));
   xo_ = Teuchos::rcp(new mv_t(overlap_map_, 1));
   xo_old_ = Teuchos::rcp(new mv_t(overlap_map_, 1));
+  if (cfg_.projection == SubscaleProjection::Orthogonal) {
+    proj_ = Teuchos::rcp(new femv_t(owned_map_, importer_, 1));
+    proj_prev_ = Teuchos::rcp(new mv_t(owned_map_, 1));
+    proj_o_ = Teuchos::rcp(new mv_t(overlap_map_, 1));
+  }
 
   // Element connectivity and node coordinates on the device.
   const size_t ne = elem_ids_.size(), no = overlap_nodes_.size();
@@ -151,6 +156,7 @@ void FluidSolver::setup() {
   data_.porosity_old = Kokkos::View<double*, fdevice_t>("fluid::porosity_old", no);
   data_.source = Kokkos::View<double* [2], fdevice_t>("fluid::source", no);
   data_.drag = Kokkos::View<double* [3], fdevice_t>("fluid::drag", no);
+  data_.projection = Kokkos::View<double*, fdevice_t>("fluid::projection", kDofs * no);
   drag_owned_.assign(3 * num_owned_nodes(), 0.0);
   Kokkos::deep_copy(data_.porosity, 1.0);
   Kokkos::deep_copy(data_.porosity_old, 1.0);
@@ -429,7 +435,8 @@ void FluidSolver::set_state(const std::function<void(double, double, double*)>& 
   }
 }
 
-void FluidSolver::assemble_system(double inv_dt, double inv_dt_pseudo, bool matrix) {
+AssemblyParams FluidSolver::assembly_params(double inv_dt, double inv_dt_pseudo,
+                                            bool matrix) const {
   AssemblyParams prm;
   prm.rho = cfg_.density;
   prm.eta = cfg_.viscosity;
@@ -444,7 +451,13 @@ void FluidSolver::assemble_system(double inv_dt, double inv_dt_pseudo, bool matr
   prm.newton = cfg_.newton;
   prm.phase_pressure = cfg_.pressure_form == PressureForm::Phase;
   prm.conservative = cfg_.convection == Convection::Conservative;
+  prm.orthogonal = cfg_.projection == SubscaleProjection::Orthogonal;
   prm.matrix = matrix;
+  return prm;
+}
+
+void FluidSolver::assemble_system(double inv_dt, double inv_dt_pseudo, bool matrix) {
+  const AssemblyParams prm = assembly_params(inv_dt, inv_dt_pseudo, matrix);
   xo_->doImport(*x_, *importer_, Tpetra::INSERT);
   assemble(data_, prm, *xo_, *xo_old_, matrix ? A_.get() : nullptr, *R_);
   if (matrix) {
@@ -452,6 +465,22 @@ void FluidSolver::assemble_system(double inv_dt, double inv_dt_pseudo, bool matr
     auto dst = Ac_->getLocalMatrixDevice().values;
     Kokkos::deep_copy(dst, src);
   }
+}
+
+double FluidSolver::update_projection(double inv_dt, double* norm) {
+  xo_->doImport(*x_, *importer_, Tpetra::INSERT);
+  project_residual(data_, assembly_params(inv_dt, 0.0, false), *xo_, *xo_old_, *proj_);
+  proj_o_->doImport(*proj_, *importer_, Tpetra::INSERT);
+  Kokkos::deep_copy(
+      data_.projection,
+      Kokkos::subview(proj_o_->getLocalViewDevice(Tpetra::Access::ReadOnly), Kokkos::ALL(), 0));
+  Teuchos::Array<double> n(1);
+  proj_->norm2(n());
+  *norm = n[0];
+  proj_prev_->update(1.0, *proj_, -1.0);  // new - old
+  proj_prev_->norm2(n());
+  proj_prev_->assign(*proj_);
+  return n[0];
 }
 
 double FluidSolver::residual_norm() const {
@@ -464,6 +493,7 @@ NonlinearStats FluidSolver::nonlinear_solve(double inv_dt, bool steady) {
   NonlinearStats st;
   xo_old_->doImport(*x_old_, *importer_, Tpetra::INSERT);
   const bool ptc = steady && cfg_.pseudo_dt > 0.0;
+  const bool oss = cfg_.projection == SubscaleProjection::Orthogonal;
   for (int it = 0;; ++it) {
     // Pseudo-transient continuation (switched evolution relaxation): the pseudo step
     // grows as the residual falls, so the last iterations are plain Newton.
@@ -471,6 +501,10 @@ NonlinearStats FluidSolver::nonlinear_solve(double inv_dt, bool steady) {
         ptc ? (it == 0 ? 1.0 / cfg_.pseudo_dt : st.residual / (cfg_.pseudo_dt * st.residual0))
             : 0.0;
     Teuchos::Time ta("assembly", true);
+    // Orthogonal subscales: the projection follows the iterate (fixed within a Newton
+    // step), so the converged state solves the OSS equations; both must have settled.
+    double pi_norm = 0.0;
+    const double dpi = oss ? update_projection(inv_dt, &pi_norm) : 0.0;
     assemble_system(inv_dt, inv_pseudo, true);
     const double r = residual_norm();
     ta.stop();
@@ -478,8 +512,10 @@ NonlinearStats FluidSolver::nonlinear_solve(double inv_dt, bool steady) {
     st.elements_assembled += num_elements_owned();
     if (it == 0) st.residual0 = r;
     st.residual = r;
+    st.projection_change = dpi;
     st.iterations = it;
-    if (r <= cfg_.nl_atol || r <= cfg_.nl_rtol * st.residual0) {
+    const bool settled = dpi <= cfg_.nl_atol || dpi <= cfg_.nl_rtol * pi_norm;
+    if ((r <= cfg_.nl_atol || r <= cfg_.nl_rtol * st.residual0) && settled) {
       st.converged = true;
       break;
     }
@@ -494,8 +530,9 @@ NonlinearStats FluidSolver::nonlinear_solve(double inv_dt, bool steady) {
     st.linear_solve_seconds += ls.solve_seconds;
     st.achieved_tol = ls.achieved_tol;
     if (cfg_.verbose_solver && rank_ == 0) {
-      std::printf("fluid: it %d |R| %.3e linear %d its (tol %.2e) setup %.3f s solve %.3f s\n", it,
-                  r, ls.iterations, ls.achieved_tol, ls.setup_seconds, ls.solve_seconds);
+      std::printf(
+          "fluid: it %d |R| %.3e |dPi| %.3e linear %d its (tol %.2e) setup %.3f s solve %.3f s\n",
+          it, r, dpi, ls.iterations, ls.achieved_tol, ls.setup_seconds, ls.solve_seconds);
     }
     x_->update(1.0, *dx_, 1.0);
   }

@@ -27,10 +27,11 @@
 namespace talus::fluid {
 
 struct NonlinearStats {
-  int iterations = 0;         // Newton / Picard iterations of the last solve
-  int linear_iterations = 0;  // Krylov iterations summed over them
-  double residual0 = 0;       // |R| before the first iteration
-  double residual = 0;        // |R| after the last one
+  int iterations = 0;            // Newton / Picard iterations of the last solve
+  int linear_iterations = 0;     // Krylov iterations summed over them
+  double residual0 = 0;          // |R| before the first iteration
+  double residual = 0;           // |R| after the last one
+  double projection_change = 0;  // orthogonal subscales: |Pi_k - Pi_{k-1}| at the last one
   bool converged = false;
   double assembly_seconds = 0;
   double solve_seconds = 0;         // linear set-up + solve
@@ -99,7 +100,11 @@ class FluidSolver {
   void setup_boundary_conditions();
   void refresh_porosity_overlap();
   NonlinearStats nonlinear_solve(double inv_dt, bool steady);
+  AssemblyParams assembly_params(double inv_dt, double inv_dt_pseudo, bool matrix) const;
   void assemble_system(double inv_dt, double inv_dt_pseudo, bool matrix);
+  // Orthogonal subscales: Pi_h(r_M) at the current iterate into data_.projection;
+  // returns |Pi_new - Pi_old| and sets |Pi_new| (owned 2-norms).
+  double update_projection(double inv_dt, double* norm);
   double residual_norm() const;
 
   FluidConfig cfg_;
@@ -124,6 +129,8 @@ class FluidSolver {
   Teuchos::RCP<mv_t> x_, x_old_;    // owned solution (now, previous time level)
   Teuchos::RCP<mv_t> xo_, xo_old_;  // overlap copies
   Teuchos::RCP<mv_t> rhs_, dx_;
+  Teuchos::RCP<femv_t> proj_;              // Pi_h(r_M), owned after assembly
+  Teuchos::RCP<mv_t> proj_prev_, proj_o_;  // previous iterate's, overlap copy
   std::vector<double> porosity_owned_, porosity_old_owned_, source_owned_;
   std::vector<double> drag_owned_;  // 3 per owned node: K, u_grain x, u_grain y
   AssemblyData data_;

@@ -36,6 +36,9 @@ TEST(FluidDecks, EveryFluidDeckTranslates) {
   auto rest = fluid::config_from_deck(load_deck(input("fluid_rest.yaml")));
   EXPECT_DOUBLE_EQ(rest.belos.get<double>("Convergence Tolerance"), 1e-12);
   EXPECT_EQ(rest.pressure_form, fluid::PressureForm::Phase);
+  EXPECT_EQ(rest.projection, fluid::SubscaleProjection::None);
+  auto poiseuille = fluid::config_from_deck(load_deck(input("fluid_poiseuille.yaml")));
+  EXPECT_EQ(poiseuille.projection, fluid::SubscaleProjection::Orthogonal);
 }
 
 TEST(FluidDecks, UnknownFluidKeyIsRejected) {

@@ -59,6 +59,17 @@ TEST(FluidParallel, ChannelWithPressureBoundarySameOnAllRankCounts) {
   compare(cases::poiseuille(6, "belos"), 1e-8);
 }
 
+// Orthogonal subscales: the projection sums element patches across the rank boundary.
+TEST(FluidParallel, OrthogonalSubscalesSameOnAllRankCounts) {
+  FluidConfig channel = cases::poiseuille(6, "belos");
+  channel.projection = SubscaleProjection::Orthogonal;
+  channel.nl_max_iterations = 60;
+  compare(channel, 1e-8);
+  FluidConfig cavity = cases::cavity(24, 100, "klu2");
+  cavity.projection = SubscaleProjection::Orthogonal;
+  compare(cavity, 1e-8);
+}
+
 // The assembled Jacobian does not depend on the number of ranks.
 TEST(FluidParallel, JacobianSameOnAllRankCounts) {
   FluidConfig c = cases::cavity(8, 100, "belos");

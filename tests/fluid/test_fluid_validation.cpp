@@ -40,9 +40,10 @@ double poiseuille_error(FluidSolver& s) {
 }  // namespace
 
 // Pressure-driven plane Poiseuille flow, G = 2, mu = 1: u = y (1 - y), u_max = 0.25.
-// Not exact: P1 residual-based terms (PSPG, SUPG) miss the viscous term of the strong
-// residual, an O(h^2) consistency error. Measured: 8.8e-5 and 1.7e-5 of u_max for
-// ny = 8 and 16. Direct and Krylov solvers agree to solver tolerance.
+// Default stabilisation (projection none) is not exact: P1 residual-based terms (PSPG,
+// SUPG) miss the viscous term of the strong residual, an O(h^2) consistency error.
+// Measured: 8.8e-5 and 1.7e-5 of u_max for ny = 8 and 16. Direct and Krylov solvers agree
+// to solver tolerance.
 TEST(FluidValidation, PoiseuilleNodalErrorIsSmallAndSecondOrder) {
   double err[2], sol_klu = 0;
   for (int k = 0; k < 2; ++k) {
@@ -64,6 +65,28 @@ TEST(FluidValidation, PoiseuilleNodalErrorIsSmallAndSecondOrder) {
   EXPECT_TRUE(st.converged);
   EXPECT_NEAR(s.gather_solution()[3 * (s.mesh().num_nodes() / 2)], sol_klu, 1e-8);
   EXPECT_NEAR(poiseuille_error(s), err[0], 1e-7);
+}
+
+// With orthogonal subscales r_M = grad p is constant, equals its projection, and the
+// stabilisation vanishes: the discrete solution is the nodal interpolant of the parabola.
+// The lagged projection converges linearly (|R| halves per iteration): 32 iterations to
+// tol 1e-10, measured error 6.5e-12 and 3.1e-12 of u_max at ny = 8 and 16 (5.8e-14 and
+// 2.5e-14 at tol 1e-12: the error follows the solver tolerance).
+TEST(FluidValidation, PoiseuilleWithOrthogonalSubscalesIsExact) {
+  for (int k = 0; k < 2; ++k) {
+    FluidConfig c = cases::poiseuille(8 << k, "klu2");
+    c.projection = SubscaleProjection::Orthogonal;
+    c.nl_max_iterations = 60;
+    FluidSolver s(c, MPI_COMM_WORLD);
+    auto st = s.solve_steady();
+    report("Poiseuille OSS klu2", st);
+    EXPECT_TRUE(st.converged);
+    const double err = poiseuille_error(s);
+    if (world_rank() == 0)
+      std::printf("[ fluid    ] Poiseuille OSS ny = %d: max nodal error / u_max = %.3e\n", 8 << k,
+                  err);
+    EXPECT_LT(err, 1e-10);
+  }
 }
 
 // Closed box, gravity, porosity 0.6 + 0.3 sin(2 pi x) cos(2 pi y), phase pressure form:
@@ -92,6 +115,22 @@ TEST(FluidValidation, CavityRe100MatchesGhia) {
   auto e = ghia_errors(s, 100);
   if (world_rank() == 0)
     std::printf("[ fluid    ] cavity Re 100: max error u %.4f v %.4f\n", e.u, e.v);
+  EXPECT_LT(e.u, 0.02);
+  EXPECT_LT(e.v, 0.02);
+}
+
+// The same with orthogonal subscales: u 0.0052, v 0.0093 (39 iterations, the lagged
+// projection converges linearly, rate ~0.56).
+TEST(FluidValidation, CavityRe100WithOrthogonalSubscalesMatchesGhia) {
+  FluidConfig c = cases::cavity(64, 100);
+  c.projection = SubscaleProjection::Orthogonal;
+  FluidSolver s(c, MPI_COMM_WORLD);
+  auto st = s.solve_steady();
+  report("cavity Re 100 OSS", st);
+  ASSERT_TRUE(st.converged);
+  auto e = ghia_errors(s, 100);
+  if (world_rank() == 0)
+    std::printf("[ fluid    ] cavity Re 100 OSS: max error u %.4f v %.4f\n", e.u, e.v);
   EXPECT_LT(e.u, 0.02);
   EXPECT_LT(e.v, 0.02);
 }
