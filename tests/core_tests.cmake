@@ -36,3 +36,26 @@ add_test(NAME runout_grows_with_aspect_ratio
          COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DDECK=${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_column.yaml
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/runout -P ${CMAKE_SOURCE_DIR}/tests/runout_trend.cmake)
 set_tests_properties(runout_grows_with_aspect_ratio PROPERTIES LABELS "physics" ENVIRONMENT "${TALUS_TEST_ENV}")
+
+# Sample porosity within the paper's ranges (section II): 0.237 +/- 0.014 for random
+# orientations, 0.207 +/- 0.017 for oriented columns (sample stages only).
+talus_deck_run(sample_porosity_random ${CMAKE_SOURCE_DIR}/tests/decks_ok/wide_column.yaml
+               SETS column/max_time=0.001 CHECKS sample.porosity:0.223:0.251 LABELS physics)
+talus_deck_run(sample_porosity_oriented ${CMAKE_SOURCE_DIR}/tests/decks_ok/wide_column.yaml
+               SETS column/max_time=0.001 column/orientation=oriented column/theta0=0
+               CHECKS sample.porosity:0.190:0.224 LABELS physics)
+
+# The theta0 = 0 brick-wall column barely collapses; the random one does.
+add_test(NAME brick_wall_barely_collapses
+         COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DDECK=${CMAKE_SOURCE_DIR}/tests/decks_ok/wide_column.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/brick -P ${CMAKE_SOURCE_DIR}/tests/brick_wall.cmake)
+set_tests_properties(brick_wall_barely_collapses PROPERTIES LABELS "physics" ENVIRONMENT "${TALUS_TEST_ENV}")
+
+# Stored reference values of a small column (tests/regression/); regenerate with
+# TALUS_REGENERATE=1 ctest -R regression_tiny_column.
+add_test(NAME regression_tiny_column
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/regression.py --talus $<TARGET_FILE:talus>
+                 --deck ${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_column.yaml
+                 --reference ${CMAKE_SOURCE_DIR}/tests/regression/tiny_column.json
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/out/regression_tiny)
+set_tests_properties(regression_tiny_column PROPERTIES LABELS "regression" ENVIRONMENT "${TALUS_TEST_ENV}")

@@ -1,5 +1,5 @@
 # Dry column at a reduced scale that runs in minutes on 2 cores
-# (L0 = 4 cm, about 6 grain lengths), H0/L0 = 1.
+# (L0 = 8 cm, about 12 grain lengths), H0/L0 = 1.
 talus:
   run:
     title: 'dry column, reduced scale, H0/L0 = 1'
@@ -7,5 +7,5 @@ talus:
   nscd:
     dt: 2.0e-4
   column:
-    width: 0.04
+    width: 0.08
     aspect_ratio: 1

@@ -191,3 +191,22 @@ TEST(FluidValidation, SemiImplicitDragStepIsExact) {
     err = std::max({err, std::abs(sol[i] - v), std::abs(sol[i + 1])});
   EXPECT_LT(err, 1e-10 * v);
 }
+TEST(TmpProbe, OssTransient) {
+  FluidConfig c = cases::rest(12);
+  c.projection = SubscaleProjection::Orthogonal;
+  FluidSolver s(c, MPI_COMM_WORLD);
+  s.set_porosity([](double x, double y) {
+    return 0.6 + 0.3 * std::sin(2 * M_PI * x) * std::cos(2 * M_PI * y);
+  });
+  for (int k = 0; k < 3; ++k) report("rest step OSS", s.step(c.dt));
+  auto e = rest_errors(s);
+  std::printf("[ probe ] rest OSS: max |v| %.3e, max |p - p_hydro| %.3e\n", e.max_velocity, e.max_pressure_error);
+  FluidConfig c2 = cases::cavity(64, 1000);
+  c2.projection = SubscaleProjection::Orthogonal;
+  c2.nl_max_iterations = 150;
+  FluidSolver s2(c2, MPI_COMM_WORLD);
+  auto st = s2.solve_steady();
+  report("cavity 1000 OSS", st);
+  auto g = ghia_errors(s2, 1000);
+  std::printf("[ probe ] cavity 1000 OSS: u %.4f v %.4f conv %d\n", g.u, g.v, (int)st.converged);
+}
