@@ -59,3 +59,9 @@ add_test(NAME regression_tiny_column
                  --reference ${CMAKE_SOURCE_DIR}/tests/regression/tiny_column.json
                  --out ${CMAKE_CURRENT_BINARY_DIR}/out/regression_tiny)
 set_tests_properties(regression_tiny_column PROPERTIES LABELS "regression" ENVIRONMENT "${TALUS_TEST_ENV}")
+
+# The deck reference in docs/ is the schema's own output.
+add_test(NAME decks_doc_up_to_date
+         COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DDOC=${CMAKE_SOURCE_DIR}/docs/decks.md
+                 -P ${CMAKE_SOURCE_DIR}/tests/decks_doc.cmake)
+set_tests_properties(decks_doc_up_to_date PROPERTIES LABELS "unit" ENVIRONMENT "${TALUS_TEST_ENV}")
