@@ -90,20 +90,26 @@ TEST(FluidValidation, PoiseuilleWithOrthogonalSubscalesIsExact) {
 }
 
 // Closed box, gravity, porosity 0.6 + 0.3 sin(2 pi x) cos(2 pi y), phase pressure form:
-// the fluid stays at rest and the pressure is hydrostatic to solver tolerance.
+// the fluid stays at rest and the pressure is hydrostatic to solver tolerance, with and
+// without orthogonal subscales (r_M vanishes at rest; OSS: 26 lagged iterations in the
+// first step, none after).
 TEST(FluidValidation, RestWithNonUniformPorosityStaysHydrostatic) {
-  FluidConfig c = cases::rest(12);
-  FluidSolver s(c, MPI_COMM_WORLD);
-  s.set_porosity([](double x, double y) {
-    return 0.6 + 0.3 * std::sin(2 * M_PI * x) * std::cos(2 * M_PI * y);
-  });
-  for (int k = 0; k < 3; ++k) report("rest step", s.step(c.dt));
-  auto e = rest_errors(s);
-  if (world_rank() == 0)
-    std::printf("[ fluid    ] rest: max |v| %.3e m/s, max |p - p_hydro| %.3e Pa\n", e.max_velocity,
-                e.max_pressure_error);
-  EXPECT_LT(e.max_velocity, 1e-10);
-  EXPECT_LT(e.max_pressure_error, 1e-6 * 1000 * 9.81);
+  for (auto projection : {SubscaleProjection::None, SubscaleProjection::Orthogonal}) {
+    FluidConfig c = cases::rest(12);
+    c.projection = projection;
+    FluidSolver s(c, MPI_COMM_WORLD);
+    s.set_porosity([](double x, double y) {
+      return 0.6 + 0.3 * std::sin(2 * M_PI * x) * std::cos(2 * M_PI * y);
+    });
+    for (int k = 0; k < 3; ++k) report("rest step", s.step(c.dt));
+    auto e = rest_errors(s);
+    if (world_rank() == 0)
+      std::printf("[ fluid    ] rest%s: max |v| %.3e m/s, max |p - p_hydro| %.3e Pa\n",
+                  c.projection == SubscaleProjection::Orthogonal ? " OSS" : "", e.max_velocity,
+                  e.max_pressure_error);
+    EXPECT_LT(e.max_velocity, 1e-10);
+    EXPECT_LT(e.max_pressure_error, 1e-6 * 1000 * 9.81);
+  }
 }
 
 // Ghia, Ghia & Shin (1982), Re = 100: both centre-line profiles within 2 % of the lid speed.
@@ -190,23 +196,4 @@ TEST(FluidValidation, SemiImplicitDragStepIsExact) {
   for (size_t i = 0; i < sol.size(); i += 3)
     err = std::max({err, std::abs(sol[i] - v), std::abs(sol[i + 1])});
   EXPECT_LT(err, 1e-10 * v);
-}
-TEST(TmpProbe, OssTransient) {
-  FluidConfig c = cases::rest(12);
-  c.projection = SubscaleProjection::Orthogonal;
-  FluidSolver s(c, MPI_COMM_WORLD);
-  s.set_porosity([](double x, double y) {
-    return 0.6 + 0.3 * std::sin(2 * M_PI * x) * std::cos(2 * M_PI * y);
-  });
-  for (int k = 0; k < 3; ++k) report("rest step OSS", s.step(c.dt));
-  auto e = rest_errors(s);
-  std::printf("[ probe ] rest OSS: max |v| %.3e, max |p - p_hydro| %.3e\n", e.max_velocity, e.max_pressure_error);
-  FluidConfig c2 = cases::cavity(64, 1000);
-  c2.projection = SubscaleProjection::Orthogonal;
-  c2.nl_max_iterations = 150;
-  FluidSolver s2(c2, MPI_COMM_WORLD);
-  auto st = s2.solve_steady();
-  report("cavity 1000 OSS", st);
-  auto g = ghia_errors(s2, 1000);
-  std::printf("[ probe ] cavity 1000 OSS: u %.4f v %.4f conv %d\n", g.u, g.v, (int)st.converged);
 }
