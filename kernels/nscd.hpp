@@ -17,6 +17,7 @@ struct NscdStats {
   int contacts = 0;
   int colours = 0;
   double penetration = 0;    // largest predicted overlap after the step (m)
+  bool topology_reused = false;  // incidence and colours kept from the last solve
 };
 
 // Exact solution of the local problem U = xi + W R with U_n >= 0 (gap prediction in
@@ -47,11 +48,14 @@ struct Nscd {
   double tol = 1e-6;
   int max_iterations = 2000;
   double relaxation = 0.3;
+  bool same_topology = false;  // set by the caller: contacts (keys, rows) as in the last solve
   Incidence inc;
   Colouring colouring;
   vec3_v v_prev;   // body velocities at the start of an iteration
   vec2_v r_next;   // Jacobi: new impulses
   std::vector<int> colour_lo_;  // host copy of the colour offsets
+  int topology_n_ = -1, topology_bodies_ = -1;
+  bool colours_valid_ = false;
 
   NscdStats solve(const Bodies& b, Contacts& c, double dt);
 
@@ -243,20 +247,29 @@ inline double Nscd::predicted_penetration(const Bodies& b, const Contacts& c, do
 inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
   NscdStats st;
   st.contacts = c.n;
-  inc.build(b.n, c);
+  // Incidence and colours follow the contact keys only: rebuilt when these changed.
+  const bool rebuild = !same_topology || topology_n_ != c.n || topology_bodies_ != b.n;
+  if (rebuild) {
+    inc.build(b.n, c);
+    colours_valid_ = false;
+    topology_n_ = c.n;
+    topology_bodies_ = b.n;
+  }
   prepare(b, c);
   gather(b, c);  // warm-started impulses act on the free velocities
   if (c.n == 0) return st;
   const bool gs = solver == "gauss_seidel";
-  if (gs) {
+  if (gs && !colours_valid_) {
+    colours_valid_ = true;
     colouring.run(b, c, inc);
-    st.colours = colouring.ncolours;
     // Only the ncolours + 1 offsets cross to the host, into a vector kept across steps.
     colour_lo_.resize(colouring.ncolours + 1);
     Kokkos::View<int*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>> lo(colour_lo_.data(),
                                                                                        colour_lo_.size());
     Kokkos::deep_copy(lo, Kokkos::subview(colouring.colour_start, Kokkos::make_pair(0, colouring.ncolours + 1)));
   }
+  if (gs) st.colours = colouring.ncolours;
+  st.topology_reused = !rebuild;
   if (int(v_prev.extent(0)) != b.n) v_prev = vec3_v("Nscd::v_prev", b.n);
   for (int it = 1; it <= max_iterations; ++it) {
     Kokkos::deep_copy(v_prev, b.v);

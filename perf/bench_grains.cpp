@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i)
       if (std::string(argv[i]).rfind("--kokkos", 0) != 0) a.push_back(argv[i]);
     if (!a.empty() && a[0] == "--header") {
-      std::printf("grains,threads,disks,contacts,colours,iterations,detect_ms,solve_ms,step_ms,updates_per_s,rss_mb\n");
+      std::printf("grains,threads,disks,contacts,colours,reused,iterations,detect_ms,solve_ms,step_ms,updates_per_s,rss_mb\n");
       a.erase(a.begin());
     }
     const int n = a.size() > 0 ? std::atoi(a[0].c_str()) : 1000;
@@ -52,20 +52,21 @@ int main(int argc, char** argv) {
     const double dt = 1e-4;
     for (int i = 0; i < 100; ++i) e.step(dt);  // settle into contact
     e.timers = Engine::Timers();
-    double contacts = 0, colours = 0, iters = 0;
+    double contacts = 0, colours = 0, iters = 0, reused = 0;
     Kokkos::Timer t;
     for (int i = 0; i < steps; ++i) {
       auto st = e.step(dt);
       contacts += st.nscd.contacts;
       colours += st.nscd.colours;
+      reused += st.nscd.topology_reused;
       iters += st.total_iterations;
     }
     Kokkos::fence();
     double total = t.seconds();
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
-    std::printf("%d,%d,%d,%.0f,%.1f,%.1f,%.3f,%.3f,%.3f,%.4g,%.1f\n", n, int(exec_t().concurrency()), e.disks.n,
-                contacts / steps, colours / steps, iters / steps, 1e3 * e.timers.detect / steps,
+    std::printf("%d,%d,%d,%.0f,%.1f,%.2f,%.1f,%.3f,%.3f,%.3f,%.4g,%.1f\n", n, int(exec_t().concurrency()), e.disks.n,
+                contacts / steps, colours / steps, reused / steps, iters / steps, 1e3 * e.timers.detect / steps,
                 1e3 * e.timers.solve / steps, 1e3 * total / steps, e.timers.contact_updates / e.timers.solve,
                 ru.ru_maxrss / 1024.0);
   }

@@ -169,18 +169,20 @@ void Engine::set_segment_active(int k, bool active) {
   Kokkos::deep_copy(sub, active ? 1 : 0);
 }
 
-// Impulses of contacts that persist (same key) seed the new solve, scaled to dt.
-void Engine::warm_start(double dt) {
+// Impulses of contacts that persist (same key) seed the new solve, scaled to dt. Returns
+// the number of persisting contacts.
+int Engine::warm_start(double dt) {
   auto R = contacts.impulse;
   if (!settings.warm_start || warm.n == 0) {
     Kokkos::deep_copy(Kokkos::subview(R, Kokkos::make_pair(0, contacts.n), Kokkos::ALL), 0.0);
-    return;
+    return 0;
   }
   auto key = contacts.key, ok = warm.key;
   auto oR = warm.impulse;
   const int on = warm.n;
   const double scale = dt / warm.dt;
-  Kokkos::parallel_for("Engine::warm_start", range_t(0, contacts.n), KOKKOS_LAMBDA(int k) {
+  int hits = 0;
+  Kokkos::parallel_reduce("Engine::warm_start", range_t(0, contacts.n), KOKKOS_LAMBDA(int k, int& nhit) {
     int lo = 0, hi = on;
     const long long want = key(k);
     while (lo < hi) {
@@ -191,7 +193,9 @@ void Engine::warm_start(double dt) {
     bool hit = lo < on && ok(lo) == want;
     R(k, 0) = hit ? scale * oR(lo, 0) : 0.0;
     R(k, 1) = hit ? scale * oR(lo, 1) : 0.0;
-  });
+    nhit += hit;
+  }, hits);
+  return hits;
 }
 
 void Engine::substep(double dt, StepStats& st) {
@@ -202,7 +206,10 @@ void Engine::substep(double dt, StepStats& st) {
   nscd_.relaxation = settings.relaxation;
   Kokkos::Timer clock;
   detector_.run(bodies, disks, segments, materials, settings.alert * r_min, contacts);
-  warm_start(dt);
+  // The same contact keys as the last solve (sorted rows): the incidence lists and the
+  // colours depend on nothing else, so the solver keeps them.
+  const int persisting = warm_start(dt);
+  nscd_.same_topology = persisting == contacts.n && warm.n == contacts.n;
   Kokkos::fence();
   timers.detect += clock.seconds();
   clock.reset();

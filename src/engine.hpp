@@ -78,7 +78,7 @@ class Engine {
 
  private:
   void substep(double dt, StepStats& st);
-  void warm_start(double dt);
+  int warm_start(double dt);
   Detector detector_;
   Nscd nscd_;
 };
