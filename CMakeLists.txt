@@ -32,7 +32,7 @@ configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/talus_version.hp
 
 set(TALUS_WARNINGS -Wall -Wextra)
 
-file(GLOB TALUS_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp src/io/*.cpp src/fluid/*.cpp)
+file(GLOB TALUS_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp src/io/*.cpp src/fluid/*.cpp src/coupling/*.cpp)
 list(REMOVE_ITEM TALUS_CORE_SOURCES ${CMAKE_SOURCE_DIR}/src/main.cpp)
 add_library(talus_core STATIC ${TALUS_CORE_SOURCES})
 target_include_directories(talus_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}

@@ -1,0 +1,103 @@
+// Fluid-grain coupling, host side (see coupler.hpp).
+#include "coupling/coupler.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "fluid/fluid_solver.hpp"
+
+namespace talus {
+
+Coupler::Coupler(const fluid::Mesh& mesh, const CouplingParams& p) : params(p) {
+  const int nn = int(mesh.num_nodes()), nt = int(mesh.num_triangles());
+  if (nn == 0 || nt == 0) throw std::invalid_argument("Coupler: empty mesh");
+  if (!(p.phi_min > 0 && p.phi_min <= 1))
+    throw std::invalid_argument("Coupler: phi_min must be in (0, 1]");  // drag divides by phi
+  mesh_.n_nodes = nn;
+  mesh_.n_tri = nt;
+  mesh_.x = vec2_v("Coupling::x", nn);
+  mesh_.tri = tri_v("Coupling::tri", nt);
+  auto x = Kokkos::create_mirror_view(mesh_.x);
+  auto tri = Kokkos::create_mirror_view(mesh_.tri);
+  for (int n = 0; n < nn; ++n) {
+    x(n, 0) = mesh.x[2 * n];
+    x(n, 1) = mesh.x[2 * n + 1];
+  }
+  double area = 0;
+  for (int e = 0; e < nt; ++e) {
+    int a = int(mesh.tri[3 * e]), b = int(mesh.tri[3 * e + 1]), c = int(mesh.tri[3 * e + 2]);
+    const double j =
+        (x(b, 0) - x(a, 0)) * (x(c, 1) - x(a, 1)) - (x(c, 0) - x(a, 0)) * (x(b, 1) - x(a, 1));
+    if (j < 0) std::swap(b, c);  // the kernels want counter-clockwise elements
+    tri(e, 0) = a;
+    tri(e, 1) = b;
+    tri(e, 2) = c;
+    area += 0.5 * std::fabs(j);
+  }
+  Kokkos::deep_copy(mesh_.x, x);
+  Kokkos::deep_copy(mesh_.tri, tri);
+  mesh_geometry(mesh_);
+  // Bins about one right-triangle leg wide: a few elements per cell on any mesh.
+  build_mesh_search(mesh_, std::sqrt(2.0 * area / nt));
+  porosity = real_v("Coupling::porosity", nn);
+  source = vec2_v("Coupling::source", nn);
+  fluid_.v = vec2_v("Coupling::v", nn);
+  fluid_.p = real_v("Coupling::p", nn);
+  fluid_.phi = porosity;
+}
+
+CouplingStats Coupler::update(const std::vector<double>& solution, const Bodies& b,
+                              const Disks& d) {
+  const int nn = mesh_.n_nodes;
+  if (solution.size() != size_t(3 * nn))
+    throw std::invalid_argument("Coupler::update: solution needs 3 values per node");
+  auto v = Kokkos::create_mirror_view(fluid_.v);
+  auto p = Kokkos::create_mirror_view(fluid_.p);
+  for (int n = 0; n < nn; ++n) {
+    v(n, 0) = solution[3 * n];
+    v(n, 1) = solution[3 * n + 1];
+    p(n) = solution[3 * n + 2];
+  }
+  Kokkos::deep_copy(fluid_.v, v);
+  Kokkos::deep_copy(fluid_.p, p);
+  if (int(drag.extent(0)) != d.n) {
+    drag = vec2_v("Coupling::drag", d.n);
+    pressure_force = vec2_v("Coupling::pressure_force", d.n);
+    phi_disk = real_v("Coupling::phi_disk", d.n);
+  }
+  CouplingStats st;
+  st.outside = locate_disks(mesh_, d, location);
+  st.clamped = talus::porosity(mesh_, d, location, params.phi_min, porosity);
+  disk_forces(mesh_, b, d, location, fluid_, FluidProps{params.rho, params.eta}, drag,
+              pressure_force, phi_disk);
+  add_forces(drag, pressure_force, d.force);
+  const double c2 = params.pressure_form == fluid::PressureForm::Total ? 1.0 : 0.0;
+  reaction(mesh_, location, drag, pressure_force, c2, source);
+  Kokkos::fence();
+  return st;
+}
+
+CouplingStats Coupler::exchange(fluid::FluidSolver& solver, const Bodies& b, const Disks& d) {
+  params.pressure_form = solver.config().pressure_form;
+  CouplingStats st = update(solver.gather_solution(), b, d);
+  solver.set_porosity(porosity_owned(solver.owned_begin(), solver.num_owned_nodes()));
+  solver.set_momentum_source(source_owned(solver.owned_begin(), solver.num_owned_nodes()));
+  return st;
+}
+
+std::vector<double> Coupler::porosity_owned(long long begin, long long count) const {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), porosity);
+  return std::vector<double>(h.data() + begin, h.data() + begin + count);
+}
+
+std::vector<double> Coupler::source_owned(long long begin, long long count) const {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), source);
+  std::vector<double> f(2 * count);
+  for (long long i = 0; i < count; ++i) {
+    f[2 * i] = h(begin + i, 0);
+    f[2 * i + 1] = h(begin + i, 1);
+  }
+  return f;
+}
+
+}  // namespace talus
