@@ -279,14 +279,16 @@ inline int porosity(const CouplingMesh& m, const Disks& d, const DiskLocation& l
 // 2D): f = phi^-1.8 (1/2) rho C d |w| w, w = v/phi - u, C = (0.63 + 4.8/sqrt(Re))^2,
 // Re = d rho phi |w| / eta. Written as C |w| = (0.63 sqrt|w| + 4.8 sqrt(eta/(d rho phi)))^2
 // it is smooth at w = 0 (the Stokes-like limit 11.52 eta phi^-2.8 w) with no division.
+// k_out (optional) receives the coefficient k of f = k w (semi-implicit drag on the fluid).
 KOKKOS_INLINE_FUNCTION void drag_force(double rho, double eta, double dia, double phi, double wx,
-                                       double wy, double* f) {
+                                       double wy, double* f, double* k_out = nullptr) {
   const double s =
       Kokkos::Experimental::sqrt(Kokkos::Experimental::sqrt(wx * wx + wy * wy));  // sqrt|w|
   const double b = 0.63 * s + 4.8 * Kokkos::Experimental::sqrt(eta / (dia * rho * phi));
   const double k = Kokkos::Experimental::pow(phi, -1.8) * 0.5 * rho * dia * b * b;
   f[0] = k * wx;
   f[1] = k * wy;
+  if (k_out) *k_out = k;
 }
 
 // Nodal fields the forces read: superficial velocity, pressure, porosity.
@@ -300,12 +302,22 @@ struct FluidProps {
   double rho = 1000, eta = 1e-3;
 };
 
+// Per-disk drag coefficient k (f_d = k w) and centre velocity, for the fluid's
+// semi-implicit drag.
+struct DiskDrag {
+  real_v k;
+  vec2_v u;
+};
+
 // Per-disk drag (at the interpolated v/phi and phi) and pressure-gradient force
 // -pi r^2 grad p (grad p constant on the element). Disks outside the mesh get none.
-// phi_disk receives the interpolated porosity (diagnostics, tests).
+// phi_disk receives the interpolated porosity (diagnostics, tests); dd (if allocated)
+// the drag coefficient and the disk-centre velocity.
 inline void disk_forces(const CouplingMesh& m, const Bodies& b, const Disks& d,
                         const DiskLocation& loc, const NodalFluid& fl, FluidProps props,
-                        const vec2_v& drag, const vec2_v& pressure, const real_v& phi_disk) {
+                        const vec2_v& drag, const vec2_v& pressure, const real_v& phi_disk,
+                        DiskDrag dd = DiskDrag()) {
+  const bool keep = dd.k.extent(0) > 0;
   auto q = b.q, bv = b.v;
   auto body = d.body;
   auto x = d.x;
@@ -317,6 +329,7 @@ inline void disk_forces(const CouplingMesh& m, const Bodies& b, const Disks& d,
         const int e = elem(i);
         if (e < 0) {
           drag(i, 0) = drag(i, 1) = pressure(i, 0) = pressure(i, 1) = phi_disk(i) = 0.0;
+          if (keep) dd.k(i) = dd.u(i, 0) = dd.u(i, 1) = 0.0;
           return;
         }
         double vx = 0, vy = 0, phi = 0, gpx = 0, gpy = 0;
@@ -334,8 +347,13 @@ inline void disk_forces(const CouplingMesh& m, const Bodies& b, const Disks& d,
         const int k = body(i);
         const double rx = x(i, 0) - q(k, 0), ry = x(i, 1) - q(k, 1);
         const double ux = bv(k, 0) - bv(k, 2) * ry, uy = bv(k, 1) + bv(k, 2) * rx;
-        double f[2];
-        drag_force(props.rho, props.eta, 2 * radius(i), phi, vx / phi - ux, vy / phi - uy, f);
+        double f[2], kd = 0;
+        drag_force(props.rho, props.eta, 2 * radius(i), phi, vx / phi - ux, vy / phi - uy, f, &kd);
+        if (keep) {
+          dd.k(i) = kd;
+          dd.u(i, 0) = ux;
+          dd.u(i, 1) = uy;
+        }
         drag(i, 0) = f[0];
         drag(i, 1) = f[1];
         const double vol = M_PI * radius(i) * radius(i);
@@ -346,19 +364,38 @@ inline void disk_forces(const CouplingMesh& m, const Bodies& b, const Disks& d,
 }
 
 // Reaction on the fluid as a nodal force density (N/m^3 per unit depth):
-// s_n = -sum_i w_n(i) (f1_i + c2 f2_i) / A_n. Then sum_n s_n A_n = -sum_i (f1_i + c2 f2_i).
-inline void reaction(const CouplingMesh& m, const DiskLocation& loc, const vec2_v& f1,
+// s_n = -sum_i w_n(i) (c1 f1_i + c2 f2_i) / A_n, so sum_n s_n A_n = -sum_i (c1 f1_i + c2 f2_i).
+inline void reaction(const CouplingMesh& m, const DiskLocation& loc, const vec2_v& f1, double c1,
                      const vec2_v& f2, double c2, const vec2_v& source) {
   auto na = m.node_area;
   Kokkos::parallel_for(
       "Coupling::reaction", range_t(0, m.n_nodes), KOKKOS_LAMBDA(int n) {
         double sx = 0, sy = 0;
         visit_node_disks(m, loc, n, [&](int i, double w) {
-          sx += w * (f1(i, 0) + c2 * f2(i, 0));
-          sy += w * (f1(i, 1) + c2 * f2(i, 1));
+          sx += w * (c1 * f1(i, 0) + c2 * f2(i, 0));
+          sy += w * (c1 * f1(i, 1) + c2 * f2(i, 1));
         });
         source(n, 0) = -sx / na(n);
         source(n, 1) = -sy / na(n);
+      });
+}
+
+// Semi-implicit drag on the fluid: K_n = sum_i w_n(i) k_i / A_n and the k-weighted grain
+// velocity U_n, so that K_n (U_n - v_n/phi_n) is the nodal density of sum_i k_i (u_i - v/phi).
+inline void drag_to_nodes(const CouplingMesh& m, const DiskLocation& loc, const DiskDrag& dd,
+                          const real_v& K, const vec2_v& U) {
+  auto na = m.node_area;
+  Kokkos::parallel_for(
+      "Coupling::drag_to_nodes", range_t(0, m.n_nodes), KOKKOS_LAMBDA(int n) {
+        double k = 0, ux = 0, uy = 0;
+        visit_node_disks(m, loc, n, [&](int i, double w) {
+          k += w * dd.k(i);
+          ux += w * dd.k(i) * dd.u(i, 0);
+          uy += w * dd.k(i) * dd.u(i, 1);
+        });
+        K(n) = k / na(n);
+        U(n, 0) = k > 0 ? ux / k : 0.0;
+        U(n, 1) = k > 0 ? uy / k : 0.0;
       });
 }
 

@@ -418,7 +418,9 @@ Deck load_deck_text(const std::string& yaml, const std::string& label,
     if (msg.size() > 400) msg = msg.substr(0, 400) + " ...";
     throw DeckError("deck " + label + ": not a valid YAML deck: " + msg);
   }
-  return finish(top, label, overrides);
+  Deck deck = finish(top, label, overrides);
+  check_scene(deck);
+  return deck;
 }
 
 namespace {

@@ -76,6 +76,9 @@ struct Deck {
 };
 
 // Reads, applies --set overrides ("a/b=value"), validates, fills defaults.
+// Checks across keys that the schema cannot express (src/immersed.cpp); throws DeckError.
+void check_scene(const Deck& deck);
+
 // Throws DeckError.
 Deck load_deck(const std::string& file, const std::vector<std::string>& overrides = {});
 Deck load_deck_text(const std::string& yaml, const std::string& label,

@@ -45,8 +45,8 @@ void register_grain_schema(Schema& s) {
   s.integer("nscd/max_substeps", 64, "most sub-steps in one step", 1, 100000);
 
   s.section("scene", "what is simulated");
-  s.text("scene/kind", "column", "column: the paper's collapse; bodies: explicit bodies and walls; "
-                                 "fluid: a fluid-only case (fluid/case)",
+  s.text("scene/kind", "column", "column: the paper's collapse (immersed when the deck has a fluid section); "
+                                 "bodies: explicit bodies and walls; fluid: a fluid-only case (fluid/case)",
          {"column", "bodies", "fluid"});
 
   s.section("scene/bodies", "explicit bodies (kind: bodies), one named entry each", true);

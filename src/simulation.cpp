@@ -57,6 +57,7 @@ void Simulation::start() {
   next_snapshot_ = time;
   if (deck.num("run/snapshot_every") > 0) {
     snapshot();
+    if (on_snapshot) on_snapshot();
     next_snapshot_ = time + deck.num("run/snapshot_every");
   }
   next_checkpoint_ = time;
@@ -134,6 +135,7 @@ Simulation::Result Simulation::advance(double t_end, const std::function<bool()>
   const long max_steps = deck.integer("run/max_steps");
   while (time < t_end - 0.5 * dt) {
     if (step + 1 == export_step && out.writer()) engine.export_path = out.path("contact_problem.h5");
+    if (before_step) before_step();
     last = engine.step(dt);
     time += dt;
     ++step;
@@ -150,6 +152,7 @@ Simulation::Result Simulation::advance(double t_end, const std::function<bool()>
     }
     if (snap_every > 0 && time >= next_snapshot_ - 1e-12) {
       snapshot();
+      if (on_snapshot) on_snapshot();
       next_snapshot_ += snap_every * std::max(1.0, std::floor((time - next_snapshot_) / snap_every) + 1);
     }
     if (ckpt_every > 0 && time >= next_checkpoint_ + ckpt_every) {

@@ -34,6 +34,11 @@ class Simulation {
   bool restore();                     // from out/checkpoint.h5; false if none
   void write_series_row();
 
+  // Hooks of coupled stages: before every grain step, and with every snapshot (on all
+  // ranks: a fluid snapshot is collective).
+  std::function<void()> before_step;
+  std::function<void()> on_snapshot;
+
   // Extra series columns (stages add front, height, fabric).
   std::vector<std::string> extra_columns;
   std::function<std::vector<double>()> extra_values;

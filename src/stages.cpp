@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <random>
 #include <sstream>
 
 #include "diagnostics.hpp"
+#include "immersed.hpp"
 #include "io/h5.hpp"
 #include "diagnostics.hpp"
 #include "run.hpp"
@@ -183,7 +185,10 @@ int run_column(Simulation& sim, bool restart) {
   // stage_marks: [0] start of the current stage, [1] release time, [2] H0, [3] porosity.
   if (sim.stage_marks.size() < 4) sim.stage_marks.assign(4, 0.0);
 
+  const bool immersed = deck.has("fluid");
+  std::unique_ptr<ImmersedFluid> fluid;  // built at the release
   sim.extra_columns = {"front", "height", "theta_star", "anisotropy", "moving"};
+  if (immersed) sim.extra_columns.push_back("ekf");
   sim.extra_values = [&]() -> std::vector<double> {
     auto s = host_state(sim.engine);
     std::vector<char> mask(s.bx.size(), 0);
@@ -192,8 +197,10 @@ int run_column(Simulation& sim, bool restart) {
       for (size_t k = 0; k < s.bx.size(); ++k)
         moving += mask[k] = std::hypot(s.bx[k] - x_release[k], s.by[k] - y_release[k]) > d;
     auto f = fabric(s, sim.stage == kCollapse ? mask : std::vector<char>(), 4);
-    return {front_position(s, col.mean_length), wall_height(s, col.mean_length), f.theta_star, f.anisotropy,
-            double(moving)};
+    std::vector<double> row{front_position(s, col.mean_length), wall_height(s, col.mean_length), f.theta_star,
+                            f.anisotropy, double(moving)};
+    if (immersed) row.push_back(fluid ? fluid->kinetic_energy() : 0.0);
+    return row;
   };
   auto settled = [&]() { return sim.time - sim.stage_marks[0] > 0.05 && relative_ke(sim.engine, d) < settle_ke; };
   auto settle = [&](int stage, const std::string& name) -> bool {
@@ -232,6 +239,9 @@ int run_column(Simulation& sim, bool restart) {
   // A checkpoint with the collapse stage was written after the release (the release
   // itself writes none): never release twice.
   const bool in_collapse = resumed && sim.stage == kCollapse;
+  if (in_collapse && immersed)
+    throw std::runtime_error("a checkpoint of an immersed collapse holds no fluid state: rerun the deck "
+                             "(the sample is reused from column/sample_dir)");
   // Samples are made with their own friction (dense packing), collapses with the physics one.
   const double mu_prep = deck.num("column/preparation_friction");
   if (!in_collapse) sim.engine.set_friction(mu_prep, mu_prep);
@@ -273,13 +283,22 @@ int run_column(Simulation& sim, bool restart) {
     sim.stage = kCollapse;
     sim.stage_marks[1] = sim.time;
     sim.stage_marks[0] = sim.time;
+    if (immersed) {
+      fluid = std::make_unique<ImmersedFluid>(deck, out, col.floor_end, H0);
+      const long step0 = sim.step;
+      sim.before_step = [&, step0]() { fluid->before_step(sim.engine, sim.step - step0); };
+      sim.on_snapshot = [&]() { fluid->snapshot(sim.time); };
+    }
     out.log("release at t = " + std::to_string(sim.time) + " s: " + std::to_string(s0.bx.size()) +
             " grains, H0 = " + std::to_string(H0) + " m, porosity " + std::to_string(sim.stage_marks[3]));
     sim.start();
   }
   const double t_release = sim.stage_marks[1], H0 = sim.stage_marks[2];
   const double g = std::hypot(sim.engine.settings.gx, sim.engine.settings.gy);
-  const double tau = std::sqrt(2 * H0 / g);
+  // Reduced gravity g* = g (rho - rho_f) / rho: buoyancy slows an immersed column.
+  const double rho = deck.num("physics/density");
+  const double g_star = immersed ? g * (rho - fluid->density()) / rho : g;
+  const double tau = std::sqrt(2 * H0 / g_star);
   // Reference positions for "moving grains": the released column, which a restart in
   // the collapse reads back from the run's sample.h5.
   auto ref = s0;
@@ -362,7 +381,14 @@ int run_column(Simulation& sim, bool restart) {
   sm.set_array("fabric.histogram", fab.histogram);
   sm.set_array("profile.x", px);
   sm.set_array("profile.h", prof);
+  if (fluid) {
+    fluid->summarise(sm);
+    sm.set("column.g_star", g_star);
+  }
   sim.snapshot();
+  if (sim.on_snapshot) sim.on_snapshot();
+  sim.before_step = nullptr;  // the hooks hold this stage's fluid
+  sim.on_snapshot = nullptr;
   out.log("collapse: Lf = " + std::to_string(Lf) + " m, (Lf-L0)/L0 = " + std::to_string((Lf - col.L0) / col.L0) +
           ", Hf/H0 = " + std::to_string(Hf / H0) + ", t_f/tau = " + std::to_string((sim.time - t_release) / tau));
   return 0;

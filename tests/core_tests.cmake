@@ -65,3 +65,16 @@ add_test(NAME decks_doc_up_to_date
          COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DDOC=${CMAKE_SOURCE_DIR}/docs/decks.md
                  -P ${CMAKE_SOURCE_DIR}/tests/decks_doc.cmake)
 set_tests_properties(decks_doc_up_to_date PROPERTIES LABELS "unit" ENVIRONMENT "${TALUS_TEST_ENV}")
+
+# The same sample released dry and in water: the immersed column runs out less.
+add_test(NAME immersed_runout_below_dry
+         COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DDECK_dry=${CMAKE_SOURCE_DIR}/tests/decks_ok/wide_column.yaml
+                 -DDECK_immersed=${CMAKE_SOURCE_DIR}/tests/decks_ok/wide_immersed.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/immersed -P ${CMAKE_SOURCE_DIR}/tests/immersed_vs_dry.cmake)
+set_tests_properties(immersed_runout_below_dry PROPERTIES LABELS "physics;coupling" ENVIRONMENT "${TALUS_TEST_ENV}")
+
+# The coupled loop is deterministic too: the tiny column in water on 1 and 2 threads.
+add_test(NAME determinism_threads_immersed
+         COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DDECK=${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_immersed.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/determinism_immersed -P ${CMAKE_SOURCE_DIR}/tests/determinism.cmake)
+set_tests_properties(determinism_threads_immersed PROPERTIES LABELS "physics;regression;coupling" ENVIRONMENT "${TALUS_TEST_ENV}")

@@ -41,6 +41,8 @@ Coupler::Coupler(const fluid::Mesh& mesh, const CouplingParams& p) : params(p) {
   build_mesh_search(mesh_, std::sqrt(2.0 * area / nt));
   porosity = real_v("Coupling::porosity", nn);
   source = vec2_v("Coupling::source", nn);
+  drag_K = real_v("Coupling::drag_K", nn);
+  drag_U = vec2_v("Coupling::drag_U", nn);
   fluid_.v = vec2_v("Coupling::v", nn);
   fluid_.p = real_v("Coupling::p", nn);
   fluid_.phi = porosity;
@@ -68,11 +70,18 @@ CouplingStats Coupler::update(const std::vector<double>& solution, const Bodies&
   CouplingStats st;
   st.outside = locate_disks(mesh_, d, location);
   st.clamped = talus::porosity(mesh_, d, location, params.phi_min, porosity);
+  if (int(disk_drag.k.extent(0)) != d.n) {
+    disk_drag.k = real_v("Coupling::disk_k", d.n);
+    disk_drag.u = vec2_v("Coupling::disk_u", d.n);
+  }
   disk_forces(mesh_, b, d, location, fluid_, FluidProps{params.rho, params.eta}, drag,
-              pressure_force, phi_disk);
+              pressure_force, phi_disk, disk_drag);
   add_forces(drag, pressure_force, d.force);
+  // Total form: the grains' +V_d grad p goes back to the fluid; phase form: already in it.
+  const double c1 = params.implicit_drag ? 0.0 : 1.0;
   const double c2 = params.pressure_form == fluid::PressureForm::Total ? 1.0 : 0.0;
-  reaction(mesh_, location, drag, pressure_force, c2, source);
+  reaction(mesh_, location, drag, c1, pressure_force, c2, source);
+  if (params.implicit_drag) drag_to_nodes(mesh_, location, disk_drag, drag_K, drag_U);
   Kokkos::fence();
   return st;
 }
@@ -82,12 +91,30 @@ CouplingStats Coupler::exchange(fluid::FluidSolver& solver, const Bodies& b, con
   CouplingStats st = update(solver.gather_solution(), b, d);
   solver.set_porosity(porosity_owned(solver.owned_begin(), solver.num_owned_nodes()));
   solver.set_momentum_source(source_owned(solver.owned_begin(), solver.num_owned_nodes()));
+  if (params.implicit_drag)
+    solver.set_drag(drag_coefficient_owned(solver.owned_begin(), solver.num_owned_nodes()),
+                    grain_velocity_owned(solver.owned_begin(), solver.num_owned_nodes()));
   return st;
 }
 
 std::vector<double> Coupler::porosity_owned(long long begin, long long count) const {
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), porosity);
   return std::vector<double>(h.data() + begin, h.data() + begin + count);
+}
+
+std::vector<double> Coupler::drag_coefficient_owned(long long begin, long long count) const {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), drag_K);
+  return std::vector<double>(h.data() + begin, h.data() + begin + count);
+}
+
+std::vector<double> Coupler::grain_velocity_owned(long long begin, long long count) const {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), drag_U);
+  std::vector<double> u(2 * count);
+  for (long long i = 0; i < count; ++i) {
+    u[2 * i] = h(begin + i, 0);
+    u[2 * i + 1] = h(begin + i, 1);
+  }
+  return u;
 }
 
 std::vector<double> Coupler::source_owned(long long begin, long long count) const {

@@ -22,6 +22,10 @@ struct CouplingParams {
   // Total pressure form: the fluid sees -grad p, so the reaction carries +V_d grad p of
   // every disk; phase form (-phi grad p): the pressure share is already in the fluid.
   fluid::PressureForm pressure_form = fluid::PressureForm::Total;
+  // Semi-implicit drag (physics.md, ref [49]): the fluid gets K (U - v/phi) through
+  // FluidSolver::set_drag, implicit in v, instead of the explicit reaction of the drag;
+  // explicit drag is unstable once dt_f exceeds about rho_f phi / K (~1 ms in dense packs).
+  bool implicit_drag = true;
 };
 
 struct CouplingStats {
@@ -43,11 +47,16 @@ class Coupler {
   // Owned slices of the nodal fields, for FluidSolver::set_porosity / set_momentum_source.
   std::vector<double> porosity_owned(long long begin, long long count) const;
   std::vector<double> source_owned(long long begin, long long count) const;
+  std::vector<double> drag_coefficient_owned(long long begin, long long count) const;
+  std::vector<double> grain_velocity_owned(long long begin, long long count) const;
 
   const CouplingMesh& mesh() const { return mesh_; }
   CouplingParams params;
   real_v porosity;              // nodal, of the last update
-  vec2_v source;                // nodal reaction force density (N/m^3)
+  vec2_v source;                // nodal reaction force density (N/m^3), drag excluded if implicit
+  real_v drag_K;                // implicit drag: nodal coefficient (kg/m^3/s) and grain velocity
+  vec2_v drag_U;
+  DiskDrag disk_drag;
   vec2_v drag, pressure_force;  // per disk (N/m)
   real_v phi_disk;              // porosity interpolated at each disk
   DiskLocation location;

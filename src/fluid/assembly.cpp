@@ -272,8 +272,37 @@ struct ProjectionKernel {
 
 }  // namespace
 
-void assemble(const AssemblyData& data, const AssemblyParams& params, const mv_t& state,
-              const mv_t& state_old, matrix_t* A, femv_t& R) {
+int colour_elements(const std::vector<long long>& tri_nodes, std::vector<int>& colour) {
+  const size_t ne = tri_nodes.size() / 3;
+  long long nmax = 0;
+  for (long long n : tri_nodes) nmax = std::max(nmax, n);
+  // Colours already taken around each node, as a bit set of 64-colour words.
+  std::vector<std::vector<unsigned long long>> used(nmax + 1);
+  colour.assign(ne, 0);
+  int ncol = 0;
+  for (size_t e = 0; e < ne; ++e) {
+    int c = 0;
+    for (;; ++c) {
+      bool taken = false;
+      for (int a = 0; a < 3 && !taken; ++a) {
+        const auto& u = used[tri_nodes[3 * e + a]];
+        taken = size_t(c / 64) < u.size() && ((u[c / 64] >> (c % 64)) & 1ull);
+      }
+      if (!taken) break;
+    }
+    colour[e] = c;
+    ncol = std::max(ncol, c + 1);
+    for (int a = 0; a < 3; ++a) {
+      auto& u = used[tri_nodes[3 * e + a]];
+      if (u.size() <= size_t(c / 64)) u.resize(c / 64 + 1, 0ull);
+      u[c / 64] |= 1ull << (c % 64);
+    }
+  }
+  return ncol;
+}
+
+void assemble(const AssemblyData& data, const ElementColours& colours, const AssemblyParams& params,
+              const mv_t& state, const mv_t& state_old, matrix_t* A, femv_t& R) {
   if (A) {
     A->beginAssembly();
     A->setAllToScalar(0.0);
@@ -289,8 +318,9 @@ void assemble(const AssemblyData& data, const AssemblyParams& params, const mv_t
     k.s_old = state_old.getLocalViewDevice(Tpetra::Access::ReadOnly);
     k.r = R.getLocalViewDevice(Tpetra::Access::ReadWrite);
     if (A) k.A = A->getLocalMatrixDevice();
-    const int ne = static_cast<int>(data.elem_nodes.extent(0));
-    Kokkos::parallel_for("fluid::assemble_elements", Kokkos::RangePolicy<fexec_t>(0, ne), k);
+    for (size_t c = 0; c + 1 < colours.size(); ++c)
+      Kokkos::parallel_for("fluid::assemble_elements",
+                           Kokkos::RangePolicy<fexec_t>(colours[c], colours[c + 1]), k);
 
     // Owned Dirichlet dofs: identity row, residual = value now - prescribed value;
     // the weak boundary terms of owned dofs.
@@ -329,8 +359,9 @@ void assemble(const AssemblyData& data, const AssemblyParams& params, const mv_t
 
 namespace talus::fluid {
 
-void project_residual(const AssemblyData& data, const AssemblyParams& params, const mv_t& state,
-                      const mv_t& state_old, femv_t& P) {
+void project_residual(const AssemblyData& data, const ElementColours& colours,
+                      const AssemblyParams& params, const mv_t& state, const mv_t& state_old,
+                      femv_t& P) {
   P.beginAssembly();
   P.putScalar(0.0);
   {
@@ -340,8 +371,9 @@ void project_residual(const AssemblyData& data, const AssemblyParams& params, co
     k.s = state.getLocalViewDevice(Tpetra::Access::ReadOnly);
     k.s_old = state_old.getLocalViewDevice(Tpetra::Access::ReadOnly);
     k.r = P.getLocalViewDevice(Tpetra::Access::ReadWrite);
-    const int ne = static_cast<int>(data.elem_nodes.extent(0));
-    Kokkos::parallel_for("fluid::project_residual", Kokkos::RangePolicy<fexec_t>(0, ne), k);
+    for (size_t c = 0; c + 1 < colours.size(); ++c)
+      Kokkos::parallel_for("fluid::project_residual",
+                           Kokkos::RangePolicy<fexec_t>(colours[c], colours[c + 1]), k);
     Kokkos::fence();
   }
   P.endAssembly();  // shared nodes summed on their owners: whole patches, then divide

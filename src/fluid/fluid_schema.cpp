@@ -103,6 +103,9 @@ void register_fluid_schema(Schema& s) {
          {"auto", "on", "off"});
   s.array("fluid/pressure_pin/point", "[0, 0]", "the node nearest this point has p = 0", 2);
 
+  s.num("fluid/porosity_min", 0.2,
+        "immersed columns: the coupled nodal porosity is clamped from below to this (logged)", 0.01, 1.0);
+
   s.section("fluid/porosity",
             "initial porosity of fluid-only cases: base + amp sin(2 pi x/l) cos(2 pi y/l)");
   s.num("fluid/porosity/base", 1.0, "mean porosity", 0.0, 1.0);

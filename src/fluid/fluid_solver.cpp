@@ -126,6 +126,24 @@ void FluidSolver::setup() {
     proj_o_ = Teuchos::rcp(new mv_t(overlap_map_, 1));
   }
 
+  // Owned elements sorted by colour (deterministic sums, see assembly.hpp).
+  {
+    std::vector<long long> tn(3 * elem_ids_.size());
+    for (size_t e = 0; e < elem_ids_.size(); ++e)
+      for (int a = 0; a < 3; ++a) tn[3 * e + a] = mesh_.tri[3 * elem_ids_[e] + a];
+    std::vector<int> colour;
+    const int ncol = colour_elements(tn, colour);
+    std::vector<long long> sorted;
+    sorted.reserve(elem_ids_.size());
+    colours_.assign(1, 0);
+    for (int c = 0; c < ncol; ++c) {
+      for (size_t e = 0; e < elem_ids_.size(); ++e)
+        if (colour[e] == c) sorted.push_back(elem_ids_[e]);
+      colours_.push_back(static_cast<int>(sorted.size()));
+    }
+    elem_ids_ = sorted;
+  }
+
   // Element connectivity and node coordinates on the device.
   const size_t ne = elem_ids_.size(), no = overlap_nodes_.size();
   {
@@ -459,7 +477,7 @@ AssemblyParams FluidSolver::assembly_params(double inv_dt, double inv_dt_pseudo,
 void FluidSolver::assemble_system(double inv_dt, double inv_dt_pseudo, bool matrix) {
   const AssemblyParams prm = assembly_params(inv_dt, inv_dt_pseudo, matrix);
   xo_->doImport(*x_, *importer_, Tpetra::INSERT);
-  assemble(data_, prm, *xo_, *xo_old_, matrix ? A_.get() : nullptr, *R_);
+  assemble(data_, colours_, prm, *xo_, *xo_old_, matrix ? A_.get() : nullptr, *R_);
   if (matrix) {
     auto src = A_->getLocalMatrixDevice().values;
     auto dst = Ac_->getLocalMatrixDevice().values;
@@ -469,7 +487,7 @@ void FluidSolver::assemble_system(double inv_dt, double inv_dt_pseudo, bool matr
 
 double FluidSolver::update_projection(double inv_dt, double* norm) {
   xo_->doImport(*x_, *importer_, Tpetra::INSERT);
-  project_residual(data_, assembly_params(inv_dt, 0.0, false), *xo_, *xo_old_, *proj_);
+  project_residual(data_, colours_, assembly_params(inv_dt, 0.0, false), *xo_, *xo_old_, *proj_);
   proj_o_->doImport(*proj_, *importer_, Tpetra::INSERT);
   Kokkos::deep_copy(
       data_.projection,

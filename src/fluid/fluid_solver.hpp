@@ -112,7 +112,8 @@ class FluidSolver {
   int rank_ = 0, nranks_ = 1;
   Mesh mesh_;
   long long owned_begin_ = 0, owned_end_ = 0;
-  std::vector<long long> elem_ids_;       // owned triangles
+  std::vector<long long> elem_ids_;       // owned triangles, sorted by colour
+  std::vector<int> colours_;              // colour c: elements [colours_[c], colours_[c + 1])
   std::vector<long long> overlap_nodes_;  // owned first, then ghosts (node ids)
   double time_ = 0.0;
 

@@ -174,6 +174,7 @@ TEST(CouplingForces, ReactionBalancesDiskForces) {
   for (auto form : {fluid::PressureForm::Total, fluid::PressureForm::Phase}) {
     CouplingParams p;
     p.pressure_form = form;
+    p.implicit_drag = false;  // the whole reaction through the source
     Coupler c(mesh, p);
     Engine e = engine_of(scattered(200, 0.003, 0.01, 0.89));
     c.update(some_flow(mesh), e.bodies, e.disks);
@@ -193,6 +194,53 @@ TEST(CouplingForces, ReactionBalancesDiskForces) {
                 form == fluid::PressureForm::Total ? "total" : "phase", fd[0], fd[1], fn[0] + fd[0],
                 fn[1] + fd[1]);
     for (int k = 0; k < 2; ++k) EXPECT_NEAR(fn[k], -fd[k], 1e-14 * scale) << k;
+  }
+}
+
+// Semi-implicit drag: the source keeps only the pressure share, and the nodal drag
+// coefficient and k-weighted grain velocity carry the disks' totals exactly:
+// sum_n A_n K_n = sum_i k_i and sum_n A_n K_n U_n = sum_i k_i u_i.
+TEST(CouplingForces, ImplicitDragCarriesTheDiskCoefficients) {
+  const auto mesh = grid_mesh(12, 9, 1.2, 0.9);
+  Coupler c(mesh, CouplingParams{});
+  ASSERT_TRUE(c.params.implicit_drag);
+  Engine e = engine_of(scattered(200, 0.003, 0.01, 0.89));
+  // Give the grains a velocity so that U is not trivially zero.
+  auto v = Kokkos::create_mirror_view(e.bodies.v);
+  for (int k = 0; k < e.bodies.n; ++k) {
+    v(k, 0) = 0.01 * std::sin(k);
+    v(k, 1) = -0.02 + 0.005 * std::cos(3.0 * k);
+    v(k, 2) = 0.3 * std::sin(2.0 * k);
+  }
+  Kokkos::deep_copy(e.bodies.v, v);
+  c.update(some_flow(mesh), e.bodies, e.disks);
+  auto K = host(c.drag_K);
+  auto U = host(c.drag_U);
+  auto k = host(c.disk_drag.k);
+  auto u = host(c.disk_drag.u);
+  auto pf = host(c.pressure_force);
+  auto s = host(c.source);
+  auto a = host(c.mesh().node_area);
+  double sk = 0, sku[2] = {0, 0}, nk = 0, nku[2] = {0, 0}, sp[2] = {0, 0}, ns[2] = {0, 0};
+  for (int i = 0; i < e.disks.n; ++i) {
+    sk += k(i);
+    for (int d = 0; d < 2; ++d) {
+      sku[d] += k(i) * u(i, d);
+      sp[d] += pf(i, d);
+    }
+  }
+  for (size_t n = 0; n < a.extent(0); ++n) {
+    nk += a(n) * K(n);
+    for (int d = 0; d < 2; ++d) {
+      nku[d] += a(n) * K(n) * U(n, d);
+      ns[d] += a(n) * s(n, d);
+    }
+  }
+  ASSERT_GT(sk, 0.0);
+  EXPECT_NEAR(nk, sk, 1e-13 * sk);
+  for (int d = 0; d < 2; ++d) {
+    EXPECT_NEAR(nku[d], sku[d], 1e-13 * sk * 0.05) << d;
+    EXPECT_NEAR(ns[d], -sp[d], 1e-13 * (std::fabs(sp[0]) + std::fabs(sp[1]))) << d;
   }
 }
 

@@ -1,0 +1,116 @@
+// The fluid of an immersed column (see immersed.hpp).
+#include "immersed.hpp"
+
+#include <cmath>
+
+#include "fluid/fluid_config.hpp"
+
+namespace talus {
+
+namespace {
+
+// Floor end and target height of a column, as stages.cpp draws them.
+void column_extent(const Deck& deck, double& floor_end, double& H0) {
+  const double L0 = deck.num("column/width"), a = deck.num("column/aspect_ratio");
+  const double fl = deck.num("column/floor_length");
+  floor_end = L0 + (fl > 0 ? fl : L0 * (2.0 + 3.0 * a));
+  H0 = a * L0;
+}
+
+}  // namespace
+
+// An immersed column: the tank holds the column and its floor, one fluid step per k grain steps.
+void check_scene(const Deck& deck) {
+  if (deck.text("scene/kind") != "column" || !deck.has("fluid")) return;
+  auto bad = [&](const std::string& key, const std::string& why) {
+    throw DeckError("deck " + deck.file + ": " + key + ": " + why);
+  };
+  if (deck.text("fluid/case") != "none") bad("fluid/case", "an immersed column needs case 'none'");
+  if (deck.text("fluid/mesh/type") != "rectangle") bad("fluid/mesh/type", "an immersed column needs a rectangle tank");
+  if (deck.flag("fluid/steady")) bad("fluid/steady", "an immersed column is time dependent");
+  if (deck.num("fluid/dt") < deck.num("nscd/dt") * (1 - 1e-9))
+    bad("fluid/dt", "must be at least nscd/dt (one fluid step per k grain steps)");
+  double floor_end, H0;
+  column_extent(deck, floor_end, H0);
+  auto o = deck.array("fluid/mesh/origin"), s = deck.array("fluid/mesh/size");
+  if (o[0] > 1e-12 || o[1] > 1e-12 || o[0] + s[0] < floor_end * (1 - 1e-9) || o[1] + s[1] < 1.2 * H0)
+    bad("fluid/mesh/size", "the tank [origin, origin + size] must cover the floor [0, " + std::to_string(floor_end) +
+                               "] m and 1.2 H0 = " + std::to_string(1.2 * H0) + " m of height");
+}
+
+ImmersedFluid::ImmersedFluid(const Deck& deck, Output& out, double floor_end, double column_top) : out_(out) {
+  fluid::FluidConfig cfg = fluid::config_from_deck(deck);
+  // The fluid feels the grains' gravity: buoyancy comes from its hydrostatic pressure.
+  auto g = deck.array("physics/gravity");
+  cfg.gravity[0] = g[0];
+  cfg.gravity[1] = g[1];
+  solver_ = std::make_unique<fluid::FluidSolver>(cfg, MPI_COMM_WORLD);
+  const double top = cfg.mesh.origin[1] + cfg.mesh.size[1], rho_f = cfg.density;
+  solver_->set_state([&](double x, double y, double* vp) {
+    vp[0] = vp[1] = 0.0;
+    vp[2] = rho_f * (g[0] * x + g[1] * (y - top));  // p = 0 on the top
+  });
+  CouplingParams cp;
+  cp.rho = rho_f;
+  cp.eta = cfg.viscosity;
+  cp.phi_min = deck.num("fluid/porosity_min");
+  coupler_ = std::make_unique<Coupler>(solver_->mesh(), cp);
+  every_ = std::max(1, int(std::lround(cfg.dt / deck.num("nscd/dt"))));
+  fluid_dt_ = every_ * deck.num("nscd/dt");
+  writer_ = std::make_unique<fluid::SnapshotWriter>(out);
+  out.log("immersed: fluid rho_f = " + std::to_string(rho_f) + " kg/m^3, eta = " + std::to_string(cfg.viscosity) +
+          " Pa s, " + std::to_string(solver_->mesh().num_nodes()) + " nodes, one fluid step of " +
+          std::to_string(fluid_dt_) + " s every " + std::to_string(every_) + " grain steps; tank to x = " +
+          std::to_string(cfg.mesh.origin[0] + cfg.mesh.size[0]) + " m (floor " + std::to_string(floor_end) +
+          " m), column top " + std::to_string(column_top) + " m");
+}
+
+void ImmersedFluid::before_step(Engine& e, long step) {
+  if (step % every_ != 0) return;
+  // Porosity and forces from the grains now and the fluid of the last step; the fluid
+  // then advances with them, and the grain steps until the next one hold the forces.
+  auto cs = coupler_->exchange(*solver_, e.bodies, e.disks);
+  if (cs.clamped > max_clamped_) {
+    out_.log("immersed: porosity clamped to fluid/porosity_min at " + std::to_string(cs.clamped) + " nodes");
+    max_clamped_ = cs.clamped;
+  }
+  max_outside_ = std::max(max_outside_, cs.outside);
+  auto st = solver_->step(fluid_dt_);
+  ++fluid_steps_;
+  newton_its_ += st.iterations;
+  linear_its_ += st.linear_iterations;
+  if (!st.converged) {
+    if (unconverged_ == 0)
+      out_.log("immersed: fluid step " + std::to_string(fluid_steps_) + " did not converge (|R| " +
+               std::to_string(st.residual) + "); see fluid/nonlinear");
+    ++unconverged_;
+  }
+}
+
+double ImmersedFluid::kinetic_energy() const {
+  const auto sol = solver_->gather_solution();
+  const auto phi = solver_->gather_porosity();
+  auto area = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), coupler_->mesh().node_area);
+  double ek = 0;
+  for (size_t n = 0; n < phi.size(); ++n) {
+    const double vx = sol[3 * n], vy = sol[3 * n + 1];
+    ek += 0.5 * density() * (vx * vx + vy * vy) / phi[n] * area(n);
+  }
+  return ek;
+}
+
+void ImmersedFluid::snapshot(double time) { writer_->write(*solver_, time); }
+
+void ImmersedFluid::summarise(Summary& s) const {
+  s.set("fluid.nodes", double(solver_->mesh().num_nodes()));
+  s.set("fluid.steps", double(fluid_steps_));
+  s.set("fluid.dt", fluid_dt_);
+  s.set("fluid.nonlinear_iterations", double(newton_its_));
+  s.set("fluid.linear_iterations", double(linear_its_));
+  s.set("fluid.unconverged_steps", double(unconverged_));
+  s.set("fluid.max_clamped_nodes", double(max_clamped_));
+  s.set("fluid.max_disks_outside", double(max_outside_));
+  s.set("fluid.final_ek", kinetic_energy());
+}
+
+}  // namespace talus

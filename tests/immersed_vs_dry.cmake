@@ -1,0 +1,33 @@
+# The same column released dry and in water (paper, section III): both start from the
+# identical sample, and the immersed one runs out less.
+foreach(kind dry immersed)
+  execute_process(COMMAND ${TALUS} run ${DECK_${kind}} --out ${OUT}_${kind} --quiet
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${kind} column failed (${rc}): ${o}${e}")
+  endif()
+  file(READ ${OUT}_${kind}/summary.json s)
+  foreach(key collapse.runout sample.porosity column.H0 grains fluid.unconverged_steps)
+    string(REPLACE "." "\\." rkey "${key}")
+    string(REGEX MATCH "\"${rkey}\": ([-+0-9.eE]+)" m "${s}")
+    set(${kind}_${key} ${CMAKE_MATCH_1})
+  endforeach()
+  message(STATUS "${kind}: (Lf - L0)/L0 = ${${kind}_collapse.runout}, porosity ${${kind}_sample.porosity}, "
+                 "H0 ${${kind}_column.H0} m")
+endforeach()
+if(NOT dry_sample.porosity STREQUAL immersed_sample.porosity OR NOT dry_column.H0 STREQUAL immersed_column.H0
+   OR NOT dry_grains STREQUAL immersed_grains)
+  message(FATAL_ERROR "dry and immersed runs must start from the identical column")
+endif()
+if(NOT immersed_fluid.unconverged_steps EQUAL 0)
+  message(FATAL_ERROR "${immersed_fluid.unconverged_steps} fluid steps did not converge")
+endif()
+if(dry_collapse.runout LESS 0.5)
+  message(FATAL_ERROR "the dry column should run out beyond 0.5 L0: ${dry_collapse.runout}")
+endif()
+if(immersed_collapse.runout LESS 0.2)
+  message(FATAL_ERROR "the immersed column should still collapse: ${immersed_collapse.runout}")
+endif()
+if(NOT immersed_collapse.runout LESS dry_collapse.runout)
+  message(FATAL_ERROR "the immersed runout ${immersed_collapse.runout} is not below the dry ${dry_collapse.runout}")
+endif()
