@@ -1,0 +1,34 @@
+# Immersed column at the reduced scale (L0 = 8 cm, about 12 grain lengths), H0/L0 = 4.
+# The sample is made dry (identical to the dry deck's with the same seed) and released
+# into water at rest; the tank spans the floor and 1.5 H0.
+talus:
+  run:
+    title: 'immersed column, reduced scale, H0/L0 = 4'
+    snapshot_every: 0.05
+  nscd:
+    dt: 2.0e-4
+  column:
+    width: 0.08
+    aspect_ratio: 4
+  fluid:
+    density: 1000.0
+    viscosity: 1.0e-3
+    dt: 2.0e-4
+    solver: klu2
+    nonlinear:
+      tol: 1.0e-6
+      max_iterations: 10
+    mesh:
+      type: rectangle
+      size: [1.2, 0.48]
+      h: 0.02
+    bc:
+      bottom:
+        type: noslip
+      left:
+        type: noslip
+      right:
+        type: noslip
+      top:
+        type: pressure
+        pressure: 0.0
