@@ -28,6 +28,8 @@ void check_scene(const Deck& deck) {
   if (deck.text("fluid/case") != "none") bad("fluid/case", "an immersed column needs case 'none'");
   if (deck.text("fluid/mesh/type") != "rectangle") bad("fluid/mesh/type", "an immersed column needs a rectangle tank");
   if (deck.flag("fluid/steady")) bad("fluid/steady", "an immersed column is time dependent");
+  if (deck.num("physics/density") <= deck.num("fluid/density"))
+    bad("fluid/density", "must be below physics/density (grains that do not sink make no column)");
   if (deck.num("fluid/dt") < deck.num("nscd/dt") * (1 - 1e-9))
     bad("fluid/dt", "must be at least nscd/dt (one fluid step per k grain steps)");
   double floor_end, H0;

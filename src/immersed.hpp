@@ -17,8 +17,8 @@ namespace talus {
 
 class ImmersedFluid {
  public:
-  // Validates the tank against the column (DeckError naming the key) and builds the
-  // mesh, the solver (fluid at rest, hydrostatic) and the coupler.
+  // Builds the mesh, the solver (fluid at rest, hydrostatic) and the coupler; the tank
+  // was checked against the column when the deck was loaded (check_scene).
   ImmersedFluid(const Deck& deck, Output& out, double floor_end, double column_top);
 
   // Before grain step `step` (counted from the release): a fluid step when due.
@@ -37,7 +37,6 @@ class ImmersedFluid {
   double fluid_dt_ = 0;  // = every_ x grain dt
   long fluid_steps_ = 0, newton_its_ = 0, linear_its_ = 0, unconverged_ = 0;
   int max_clamped_ = 0, max_outside_ = 0;
-  double last_ekf_ = 0;
 };
 
 }  // namespace talus

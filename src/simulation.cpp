@@ -1,6 +1,8 @@
 // The step loop around the engine: series, snapshots, checkpoints, progress, signals.
 #include "simulation.hpp"
 
+#include <mpi.h>
+
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -155,18 +157,25 @@ Simulation::Result Simulation::advance(double t_end, const std::function<bool()>
       if (on_snapshot) on_snapshot();
       next_snapshot_ += snap_every * std::max(1.0, std::floor((time - next_snapshot_) / snap_every) + 1);
     }
-    if (ckpt_every > 0 && time >= next_checkpoint_ + ckpt_every) {
+    if (checkpoints && ckpt_every > 0 && time >= next_checkpoint_ + ckpt_every) {
       check_finite();
       checkpoint();
       next_checkpoint_ = time;
     }
     ++steps_this_run_;
-    if (interrupted() || (max_wall > 0 && wall_now() - wall_start_ > max_wall) ||
-        (max_steps > 0 && steps_this_run_ >= max_steps)) {
+    // Every rank stops at the same step: the coupled fluid step is collective.
+    int stop = interrupted() || (max_wall > 0 && wall_now() - wall_start_ > max_wall) ||
+               (max_steps > 0 && steps_this_run_ >= max_steps);
+    MPI_Allreduce(MPI_IN_PLACE, &stop, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
+    if (stop) {
       check_finite();
-      checkpoint();
-      out.log("interrupted at t = " + std::to_string(time) + " s; checkpoint written to " +
-              out.path("checkpoint.h5") + " (resume with talus run DECK --restart)");
+      if (checkpoints) {
+        checkpoint();
+        out.log("interrupted at t = " + std::to_string(time) + " s; checkpoint written to " +
+                out.path("checkpoint.h5") + " (resume with talus run DECK --restart)");
+      } else {
+        out.log("interrupted at t = " + std::to_string(time) + " s; no checkpoint in this stage");
+      }
       return Result::Interrupted;
     }
     progress(t_end);

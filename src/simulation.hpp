@@ -38,6 +38,7 @@ class Simulation {
   // ranks: a fluid snapshot is collective).
   std::function<void()> before_step;
   std::function<void()> on_snapshot;
+  bool checkpoints = true;  // false: neither periodic nor interrupt checkpoints
 
   // Extra series columns (stages add front, height, fabric).
   std::vector<std::string> extra_columns;

@@ -187,6 +187,16 @@ int run_column(Simulation& sim, bool restart) {
 
   const bool immersed = deck.has("fluid");
   std::unique_ptr<ImmersedFluid> fluid;  // built at the release
+  // The hooks below point into this stage: cleared on every way out of it.
+  struct ClearHooks {
+    Simulation& s;
+    ~ClearHooks() {
+      s.before_step = nullptr;
+      s.on_snapshot = nullptr;
+      s.extra_values = nullptr;
+      s.checkpoints = true;
+    }
+  } clear_hooks{sim};
   sim.extra_columns = {"front", "height", "theta_star", "anisotropy", "moving"};
   if (immersed) sim.extra_columns.push_back("ekf");
   sim.extra_values = [&]() -> std::vector<double> {
@@ -239,9 +249,8 @@ int run_column(Simulation& sim, bool restart) {
   // A checkpoint with the collapse stage was written after the release (the release
   // itself writes none): never release twice.
   const bool in_collapse = resumed && sim.stage == kCollapse;
-  if (in_collapse && immersed)
-    throw std::runtime_error("a checkpoint of an immersed collapse holds no fluid state: rerun the deck "
-                             "(the sample is reused from column/sample_dir)");
+  if (in_collapse && immersed)  // not written any more (see the release), but older folders may hold one
+    throw std::runtime_error("a checkpoint of an immersed collapse holds no fluid state: rerun the deck");
   // Samples are made with their own friction (dense packing), collapses with the physics one.
   const double mu_prep = deck.num("column/preparation_friction");
   if (!in_collapse) sim.engine.set_friction(mu_prep, mu_prep);
@@ -264,7 +273,7 @@ int run_column(Simulation& sim, bool restart) {
   }
   if (sim.stage == kSettleFree) {
     if (!settle(kSettleFree, "settle_free")) return 3;
-    if (deck.flag("column/reuse_sample")) save_sample(sample_path, sim.engine);
+    if (deck.flag("column/reuse_sample") && out.writer()) save_sample(sample_path, sim.engine);
     sim.stage = kSettleFree + 1;
   }
   auto s0 = host_state(sim.engine);
@@ -278,6 +287,7 @@ int run_column(Simulation& sim, bool restart) {
     sim.stage_marks[2] = H0;
     sim.stage_marks[3] = 1.0 - solid / (col.L0 * H0);
     if (out.writer()) save_sample(out.path("sample.h5"), sim.engine);  // the released column
+    out.summary().set("sample.state_hash", state_hash(sim.engine));
     sim.engine.set_friction(sim.engine.settings.mu_grain, sim.engine.settings.mu_wall);
     sim.engine.set_segment_active(2, false);  // release: remove the right wall
     sim.stage = kCollapse;
@@ -288,6 +298,9 @@ int run_column(Simulation& sim, bool restart) {
       const long step0 = sim.step;
       sim.before_step = [&, step0]() { fluid->before_step(sim.engine, sim.step - step0); };
       sim.on_snapshot = [&]() { fluid->snapshot(sim.time); };
+      // A checkpoint would hold no fluid state: keep the last one of the sample stages.
+      sim.checkpoints = false;
+      out.log("immersed: no checkpoints during the collapse (the fluid state is not saved)");
     }
     out.log("release at t = " + std::to_string(sim.time) + " s: " + std::to_string(s0.bx.size()) +
             " grains, H0 = " + std::to_string(H0) + " m, porosity " + std::to_string(sim.stage_marks[3]));
@@ -303,6 +316,9 @@ int run_column(Simulation& sim, bool restart) {
   // the collapse reads back from the run's sample.h5.
   auto ref = s0;
   if (in_collapse) {
+    if (!std::filesystem::exists(out.path("sample.h5")))
+      throw std::runtime_error("restart in the collapse needs " + out.path("sample.h5") +
+                               " (the released column, written at the release): rerun the deck");
     Engine tmp(sim.engine.settings);
     tmp.build(load_sample(out.path("sample.h5"), deck.num("physics/density")), box(col));
     ref = host_state(tmp);
@@ -387,8 +403,6 @@ int run_column(Simulation& sim, bool restart) {
   }
   sim.snapshot();
   if (sim.on_snapshot) sim.on_snapshot();
-  sim.before_step = nullptr;  // the hooks hold this stage's fluid
-  sim.on_snapshot = nullptr;
   out.log("collapse: Lf = " + std::to_string(Lf) + " m, (Lf-L0)/L0 = " + std::to_string((Lf - col.L0) / col.L0) +
           ", Hf/H0 = " + std::to_string(Hf / H0) + ", t_f/tau = " + std::to_string((sim.time - t_release) / tau));
   return 0;
