@@ -78,3 +78,10 @@ add_test(NAME determinism_threads_immersed
          COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DDECK=${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_immersed.yaml
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/determinism_immersed -P ${CMAKE_SOURCE_DIR}/tests/determinism.cmake)
 set_tests_properties(determinism_threads_immersed PROPERTIES LABELS "physics;regression;coupling" ENVIRONMENT "${TALUS_TEST_ENV}")
+
+# The immersed column on 2 ranks (distributed fluid) ends as on 1.
+add_test(NAME immersed_same_on_two_ranks
+         COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> "-DMPIRUN=${TALUS_MPIRUN}"
+                 -DDECK=${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_immersed.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/immersed_ranks -P ${CMAKE_SOURCE_DIR}/tests/immersed_ranks.cmake)
+set_tests_properties(immersed_same_on_two_ranks PROPERTIES LABELS "physics;coupling;mpi" ENVIRONMENT "${TALUS_TEST_ENV}")
