@@ -4,20 +4,9 @@
 #include <cmath>
 
 #include "fluid/fluid_config.hpp"
+#include "run.hpp"
 
 namespace talus {
-
-namespace {
-
-// Floor end and target height of a column, as stages.cpp draws them.
-void column_extent(const Deck& deck, double& floor_end, double& H0) {
-  const double L0 = deck.num("column/width"), a = deck.num("column/aspect_ratio");
-  const double fl = deck.num("column/floor_length");
-  floor_end = L0 + (fl > 0 ? fl : L0 * (2.0 + 3.0 * a));
-  H0 = a * L0;
-}
-
-}  // namespace
 
 // An immersed column: the tank holds the column and its floor, one fluid step per k grain steps.
 void check_scene(const Deck& deck) {
@@ -32,8 +21,8 @@ void check_scene(const Deck& deck) {
     bad("fluid/density", "must be below physics/density (grains that do not sink make no column)");
   if (deck.num("fluid/dt") < deck.num("nscd/dt") * (1 - 1e-9))
     bad("fluid/dt", "must be at least nscd/dt (one fluid step per k grain steps)");
-  double floor_end, H0;
-  column_extent(deck, floor_end, H0);
+  const double floor_end = column_floor_end(deck);
+  const double H0 = deck.num("column/aspect_ratio") * deck.num("column/width");
   auto o = deck.array("fluid/mesh/origin"), s = deck.array("fluid/mesh/size");
   if (o[0] > 1e-12 || o[1] > 1e-12 || o[0] + s[0] < floor_end * (1 - 1e-9) || o[1] + s[1] < 1.2 * H0)
     bad("fluid/mesh/size", "the tank [origin, origin + size] must cover the floor [0, " + std::to_string(floor_end) +
@@ -57,6 +46,8 @@ ImmersedFluid::ImmersedFluid(const Deck& deck, Output& out, double floor_end, do
   cp.eta = cfg.viscosity;
   cp.phi_min = deck.num("fluid/porosity_min");
   coupler_ = std::make_unique<Coupler>(solver_->mesh(), cp);
+  auto area = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), coupler_->mesh().node_area);
+  node_area_.assign(area.data(), area.data() + area.extent(0));  // for E_kf at every series row
   every_ = std::max(1, int(std::lround(cfg.dt / deck.num("nscd/dt"))));
   fluid_dt_ = every_ * deck.num("nscd/dt");
   writer_ = std::make_unique<fluid::SnapshotWriter>(out);
@@ -92,11 +83,10 @@ void ImmersedFluid::before_step(Engine& e, long step) {
 double ImmersedFluid::kinetic_energy() const {
   const auto sol = solver_->gather_solution();
   const auto phi = solver_->gather_porosity();
-  auto area = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), coupler_->mesh().node_area);
   double ek = 0;
   for (size_t n = 0; n < phi.size(); ++n) {
     const double vx = sol[3 * n], vy = sol[3 * n + 1];
-    ek += 0.5 * density() * (vx * vx + vy * vy) / phi[n] * area(n);
+    ek += 0.5 * density() * (vx * vx + vy * vy) / phi[n] * node_area_[n];
   }
   return ek;
 }

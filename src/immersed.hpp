@@ -5,6 +5,7 @@
 // Only a column deck with a `fluid` section builds one: a dry column has no mesh.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "coupling/coupler.hpp"
 #include "deck.hpp"
@@ -37,6 +38,7 @@ class ImmersedFluid {
   double fluid_dt_ = 0;  // = every_ x grain dt
   long fluid_steps_ = 0, newton_its_ = 0, linear_its_ = 0, unconverged_ = 0;
   int max_clamped_ = 0, max_outside_ = 0;
+  std::vector<double> node_area_;  // lumped nodal areas, host copy
 };
 
 }  // namespace talus

@@ -24,6 +24,8 @@ class Simulation;
 // Scene kinds (scene/kind).
 int run_bodies(Simulation& sim, bool restart);
 int run_column(Simulation& sim, bool restart);
+// x of the far end of a column's floor: column/floor_length past the gate, or L0 (2 + 3 a).
+double column_floor_end(const Deck& deck);
 namespace fluid {
 void run_case(const Deck& deck, Output& out);
 }

@@ -18,6 +18,12 @@
 
 namespace talus {
 
+double column_floor_end(const Deck& deck) {
+  const double L0 = deck.num("column/width"), a = deck.num("column/aspect_ratio");
+  const double fl = deck.num("column/floor_length");
+  return L0 + (fl > 0 ? fl : L0 * (2.0 + 3.0 * a));
+}
+
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
@@ -61,9 +67,7 @@ Column draw_column(const Deck& deck) {
     c.grains.push_back(g);
   }
   c.mean_length = length / c.grains.size();
-  double a = deck.num("column/aspect_ratio");
-  double fl = deck.num("column/floor_length");
-  c.floor_end = c.L0 + (fl > 0 ? fl : c.L0 * (2.0 + 3.0 * a));
+  c.floor_end = column_floor_end(deck);
   return c;
 }
 

@@ -1,19 +1,15 @@
 # An immersed column on 2 MPI ranks (fluid distributed, grains replicated) ends as on 1:
 # the fluid differs by solver round-off only, so the runout agrees to 1e-6.
+include(${CMAKE_CURRENT_LIST_DIR}/summary.cmake)
+string(REPLACE "|" ";" MPIRUN "${MPIRUN}")  # the launcher, '|'-separated
 foreach(np 1 2)
   execute_process(COMMAND ${MPIRUN} ${np} ${TALUS} run ${DECK} --out ${OUT}_np${np} --quiet --kokkos-threads=1
                   RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "run on ${np} rank(s) failed (${rc}): ${o}${e}")
   endif()
-  file(READ ${OUT}_np${np}/summary.json s)
   foreach(key collapse.runout collapse.Hf fluid.steps)
-    string(REPLACE "." "\\." rkey "${key}")
-    string(REGEX MATCH "\"${rkey}\": ([-+0-9.eE]+)" m "${s}")
-    if(NOT m)
-      message(FATAL_ERROR "${np} rank(s): summary.json has no number ${key}")
-    endif()
-    set(np${np}_${key} ${CMAKE_MATCH_1})
+    summary_value(${OUT}_np${np} ${key} np${np}_${key})
   endforeach()
   message(STATUS "${np} rank(s): runout ${np${np}_collapse.runout}, Hf ${np${np}_collapse.Hf}, "
                  "${np${np}_fluid.steps} fluid steps")

@@ -1,14 +1,9 @@
 # Runout grows with the aspect ratio: the same small column at H0/L0 = 0.5 and 2.
 set(prev -1)
+include(${CMAKE_CURRENT_LIST_DIR}/summary.cmake)
 foreach(a 0.5 2)
-  execute_process(COMMAND ${TALUS} run ${DECK} --out ${OUT}_a${a} --quiet --set column/aspect_ratio=${a}
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "run at H0/L0 = ${a} failed (${rc}): ${o}${e}")
-  endif()
-  file(READ ${OUT}_a${a}/summary.json s)
-  string(REGEX MATCH "\"collapse\\.runout\": ([-+0-9.eE]+)" m "${s}")
-  set(r ${CMAKE_MATCH_1})
+  talus_run("run at H0/L0 = ${a}" run ${DECK} --out ${OUT}_a${a} --quiet --set column/aspect_ratio=${a})
+  summary_value(${OUT}_a${a} collapse.runout r)
   message(STATUS "H0/L0 = ${a}: (Lf - L0)/L0 = ${r}")
   if(NOT r GREATER prev)
     message(FATAL_ERROR "runout did not grow with the aspect ratio: ${r} after ${prev}")

@@ -97,34 +97,36 @@ CouplingStats Coupler::exchange(fluid::FluidSolver& solver, const Bodies& b, con
   return st;
 }
 
+namespace {
+// Rows [begin, begin + count) of a nodal View (1 or 2 components), flattened on the host.
+template <class V>
+std::vector<double> owned_slice(const V& v, long long begin, long long count) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+  std::vector<double> out;
+  out.reserve(V::rank == 1 ? count : 2 * count);
+  for (long long i = begin; i < begin + count; ++i) {
+    if constexpr (V::rank == 1) {
+      out.push_back(h(i));
+    } else {
+      out.push_back(h(i, 0));
+      out.push_back(h(i, 1));
+    }
+  }
+  return out;
+}
+}  // namespace
+
 std::vector<double> Coupler::porosity_owned(long long begin, long long count) const {
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), porosity);
-  return std::vector<double>(h.data() + begin, h.data() + begin + count);
+  return owned_slice(porosity, begin, count);
 }
-
-std::vector<double> Coupler::drag_coefficient_owned(long long begin, long long count) const {
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), drag_K);
-  return std::vector<double>(h.data() + begin, h.data() + begin + count);
-}
-
-std::vector<double> Coupler::grain_velocity_owned(long long begin, long long count) const {
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), drag_U);
-  std::vector<double> u(2 * count);
-  for (long long i = 0; i < count; ++i) {
-    u[2 * i] = h(begin + i, 0);
-    u[2 * i + 1] = h(begin + i, 1);
-  }
-  return u;
-}
-
 std::vector<double> Coupler::source_owned(long long begin, long long count) const {
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), source);
-  std::vector<double> f(2 * count);
-  for (long long i = 0; i < count; ++i) {
-    f[2 * i] = h(begin + i, 0);
-    f[2 * i + 1] = h(begin + i, 1);
-  }
-  return f;
+  return owned_slice(source, begin, count);
+}
+std::vector<double> Coupler::drag_coefficient_owned(long long begin, long long count) const {
+  return owned_slice(drag_K, begin, count);
+}
+std::vector<double> Coupler::grain_velocity_owned(long long begin, long long count) const {
+  return owned_slice(drag_U, begin, count);
 }
 
 }  // namespace talus

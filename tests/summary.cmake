@@ -1,0 +1,22 @@
+# Helpers of the deck-level test scripts (include()d by them).
+
+# talus_run(WHAT arg...): run talus with the arguments; fail the test naming WHAT if it fails.
+function(talus_run what)
+  execute_process(COMMAND ${TALUS} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}): ${o}${e}")
+  endif()
+endfunction()
+
+# summary_value(DIR KEY VAR): the number or string KEY of DIR/summary.json into VAR; a
+# missing (or null) value fails the test.
+function(summary_value dir key var)
+  file(READ ${dir}/summary.json s)
+  string(REPLACE "." "\\." rkey "${key}")
+  string(REGEX MATCH "\"${rkey}\": (\"[^\"]*\"|[-+0-9.eE]+)" m "${s}")
+  if(NOT m)
+    message(FATAL_ERROR "${dir}/summary.json has no value ${key}")
+  endif()
+  string(REPLACE "\"" "" v "${CMAKE_MATCH_1}")
+  set(${var} "${v}" PARENT_SCOPE)
+endfunction()
