@@ -9,6 +9,8 @@
 // (KokkosKernels' VBD colouring was measured at 60 % of the step time: it allocates
 // and clears large work arrays on every call.)
 
+#include <algorithm>
+
 #include "kernels/types.hpp"
 
 namespace talus {
@@ -71,10 +73,17 @@ struct Colouring {
   int ncolours = 0;
   int_v count_;
 
-  // Colours c (fills c.colour, 0-based) given the body incidence lists.
-  void run(const Bodies& b, const Contacts& c, const Incidence& inc) {
+  // Colours c (fills c.colour, 0-based) given the body incidence lists. Incremental
+  // (keep = true): a contact whose key was in the last colouring keeps its colour (the
+  // same disk pair, so the same bodies: persisting contacts never conflict among
+  // themselves) and only the new ones are coloured, around them. The result depends
+  // on the keys only, so it is the same for any thread count.
+  void run(const Bodies& b, const Contacts& c, const Incidence& inc, bool keep = false) {
     ncolours = 0;
-    if (c.n == 0) return;
+    if (c.n == 0) {
+      prev_n_ = 0;
+      return;
+    }
     const int n = c.n;
     int total = build_graph(b, c, inc);
     if (int(next.extent(0)) < n) {
@@ -85,15 +94,32 @@ struct Colouring {
     auto pr = priority;
     auto key = c.key;
     auto as = adj_start, ad = adj;
-    Kokkos::parallel_for("Colouring::init", range_t(0, n), KOKKOS_LAMBDA(int k) {
+    auto ok = prev_key_;
+    auto oc = prev_colour_;
+    const int on = keep ? prev_n_ : 0;
+    int left = 0;
+    Kokkos::parallel_reduce("Colouring::init", range_t(0, n), KOKKOS_LAMBDA(int k, int& fresh) {
       unsigned long long h = (unsigned long long)key(k) * 0x9E3779B97F4A7C15ull;  // splitmix64
       h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
       h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
       pr(k) = h ^ (h >> 31);
-      col(k) = -1;
-    });
+      int lo = 0, hi = on;  // the previous keys are sorted
+      while (lo < hi) {
+        const int mid = (lo + hi) / 2;
+        if (ok(mid) < key(k)) lo = mid + 1;
+        else hi = mid;
+      }
+      col(k) = (lo < on && ok(lo) == key(k)) ? oc(lo) : -1;
+      if (col(k) < 0) ++fresh;
+    }, left);
     (void)total;
-    int left = n;
+    if (left < n) {  // kept colours count even when nothing new is coloured
+      int top = 0;
+      Kokkos::parallel_reduce("Colouring::kept", range_t(0, n),
+                              KOKKOS_LAMBDA(int k, int& mx) { if (col(k) > mx) mx = col(k); },
+                              Kokkos::Max<int>(top));
+      ncolours = top + 1;
+    }
     while (left > 0) {
       Kokkos::parallel_for("Colouring::round", range_t(0, n), KOKKOS_LAMBDA(int k) {
         nx(k) = col(k);
@@ -129,12 +155,32 @@ struct Colouring {
           },
           remaining, Kokkos::Max<int>(top));
       left = remaining;
-      ncolours = top + 1;
+      ncolours = std::max(ncolours, top + 1);
     }
+    if (!keep) fresh_colours_ = ncolours;
     group(c);
+    remember(c);
   }
 
+  // The last colouring by key (sorted), part of the checkpoint: an incremental colouring
+  // depends on it, so a restart needs it to continue bit for bit.
+  key_v prev_key_;
+  int_v prev_colour_;
+  int prev_n_ = 0;
+  int fresh_colours_ = 0;  // colours of the last colouring from scratch
+
  private:
+  void remember(const Contacts& c) {
+    if (int(prev_key_.extent(0)) < c.n) {
+      prev_key_ = key_v("Colouring::prev_key", c.capacity);
+      prev_colour_ = int_v("Colouring::prev_colour", c.capacity);
+    }
+    auto r = Kokkos::make_pair(0, c.n);
+    Kokkos::deep_copy(Kokkos::subview(prev_key_, r), Kokkos::subview(c.key, r));
+    Kokkos::deep_copy(Kokkos::subview(prev_colour_, r), Kokkos::subview(c.colour, r));
+    prev_n_ = c.n;
+  }
+
   // Conflict graph in compressed rows: the other contacts of each contact's movable bodies.
   int build_graph(const Bodies& b, const Contacts& c, const Incidence& inc) {
     if (int(adj_start.extent(0)) < c.n + 1) adj_start = int_v("Colouring::adj_start", c.capacity + 1);

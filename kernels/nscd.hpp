@@ -1,59 +1,58 @@
 #pragma once
-// Nonsmooth contact dynamics (Moreau-Jean): local frames and Delassus blocks, the exact
-// 2x2 Signorini-Coulomb solve, coloured nonlinear Gauss-Seidel sweeps and a relaxed
-// Jacobi variant. Body velocities hold v_free + M^-1 H R throughout the iterations.
+// Nonsmooth contact dynamics (Moreau-Jean): Delassus blocks, the coloured nonlinear
+// Gauss-Seidel solve (packed sweeps, optional over-relaxation, alternating colour
+// order, active set, convergence checked every k iterations, stagnation exit) and a
+// relaxed Jacobi variant. Body velocities hold v_free + M^-1 H R throughout.
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "kernels/colour.hpp"
-#include "kernels/integrate.hpp"
+#include "kernels/nscd_local.hpp"
+#include "kernels/nscd_sweep.hpp"
 #include "kernels/types.hpp"
 
 namespace talus {
 
+struct NscdOptions {
+  std::string solver = "gauss_seidel";
+  double tol = 1e-6;
+  int max_iterations = 2000;
+  double relaxation = 0.3;        // Jacobi
+  double omega = 1.0;             // Gauss-Seidel over-relaxation, in (0, 2)
+  bool alternate = false;         // reverse the colour order every other iteration
+  int check_every = 1;            // iterations between convergence checks
+  bool active_set = false;        // sweep only contacts whose bodies moved
+  double active_fraction = 0.1;   // a body moved: change > fraction * tol / dt
+  bool stagnation_exit = false;   // stop early when the cap cannot be beaten
+  bool fused = false;             // full iterations between checks in one launch
+  bool incremental_colours = false;  // persisting contacts keep their colours
+};
+
 struct NscdStats {
   int iterations = 0;
   double error = 0;          // change of the velocity correction times dt (m)
+  bool converged = true;
   int contacts = 0;
   int colours = 0;
+  double updates = 0;        // local solves done (fewer than contacts x iterations with an active set)
+  double ratio = 0;          // per-iteration ratio of successive measured changes
+  double sweep_seconds = 0;  // the iterations alone (fenced)
   double penetration = 0;    // largest predicted overlap after the step (m)
   bool topology_reused = false;  // incidence and colours kept from the last solve
 };
 
-// Exact solution of the local problem U = xi + W R with U_n >= 0 (gap prediction in
-// xi_n), R_n >= 0, U_n R_n = 0 and Coulomb's law |R_t| <= mu R_n, sliding opposite U_t.
-KOKKOS_INLINE_FUNCTION void local_solve(double wnn, double wnt, double wtn, double wtt, double xin,
-                                        double xit, double mu, double& rn, double& rt) {
-  if (xin >= 0) {  // separating without any impulse
-    rn = rt = 0;
-    return;
-  }
-  double det = wnn * wtt - wnt * wtn;
-  double sn = (-xin * wtt + xit * wnt) / det, st = (-xit * wnn + xin * wtn) / det;
-  if (sn >= 0 && Kokkos::Experimental::fabs(st) <= mu * sn) {  // sticking
-    rn = sn;
-    rt = st;
-    return;
-  }
-  // Sliding: R_t = -s mu R_n with s the sign of the tangential velocity after.
-  double s = (sn >= 0) ? (st > 0 ? -1.0 : 1.0) : (xit > 0 ? 1.0 : -1.0);
-  double den = wnn - s * mu * wnt;
-  if (den <= 0) den = wnn;
-  rn = -xin / den;
-  rt = -s * mu * rn;
-}
-
 struct Nscd {
-  std::string solver = "gauss_seidel";
-  double tol = 1e-6;
-  int max_iterations = 2000;
-  double relaxation = 0.3;
+  NscdOptions opt;
   bool same_topology = false;  // set by the caller: contacts (keys, rows) as in the last solve
+  bool keep_colours = false;   // set by the caller: the bodies are those of the last solve
   Incidence inc;
   Colouring colouring;
-  vec3_v v_prev;   // body velocities at the start of an iteration
+  SweepPack packed;
+  vec3_v v_prev;   // body velocities at the start of a measured iteration
   vec2_v r_next;   // Jacobi: new impulses
-  std::vector<int> colour_lo_;  // host copy of the colour offsets
+  std::vector<int> colour_lo_, active_lo_;  // host copies of the colour offsets
   int topology_n_ = -1, topology_bodies_ = -1;
   bool colours_valid_ = false;
 
@@ -62,49 +61,10 @@ struct Nscd {
  private:
   void prepare(const Bodies& b, const Contacts& c);
   void gather(const Bodies& b, const Contacts& c);
-  void sweep_colour(const Bodies& b, const Contacts& c, int colour, double dt);
+  void sweep(const Bodies& b, int it, bool full, bool mark, double omega, double threshold);
   void jacobi_iteration(const Bodies& b, const Contacts& c, double dt);
   double change(const Bodies& b, double dt);
   double predicted_penetration(const Bodies& b, const Contacts& c, double dt);
-};
-
-// Relative velocity of side b with respect to side a at contact k, in (n, t).
-struct RelVel {
-  int2_v body;
-  vec2_v normal, arm_a, arm_b;
-  vec3_v v;
-  KOKKOS_INLINE_FUNCTION void operator()(int k, double& un, double& ut) const {
-    const double nx = normal(k, 0), ny = normal(k, 1), tx = -ny, ty = nx;
-    const int a = body(k, 0), bb = body(k, 1);
-    double ux = v(bb, 0) - v(bb, 2) * arm_b(k, 1), uy = v(bb, 1) + v(bb, 2) * arm_b(k, 0);
-    if (a >= 0) {
-      ux -= v(a, 0) - v(a, 2) * arm_a(k, 1);
-      uy -= v(a, 1) + v(a, 2) * arm_a(k, 0);
-    }
-    un = ux * nx + uy * ny;
-    ut = ux * tx + uy * ty;
-  }
-};
-
-// Adds the effect of impulse change (dn, dt_) at contact k to the body velocities.
-struct ApplyImpulse {
-  int2_v body;
-  vec2_v normal, arm_a, arm_b;
-  vec3_v v;
-  real_v im, ii;
-  KOKKOS_INLINE_FUNCTION void operator()(int k, double dn, double dtan) const {
-    const double nx = normal(k, 0), ny = normal(k, 1);
-    const double px = dn * nx - dtan * ny, py = dn * ny + dtan * nx;
-    const int a = body(k, 0), bb = body(k, 1);
-    v(bb, 0) += im(bb) * px;
-    v(bb, 1) += im(bb) * py;
-    v(bb, 2) += ii(bb) * cross(arm_b(k, 0), arm_b(k, 1), px, py);
-    if (a >= 0) {
-      v(a, 0) -= im(a) * px;
-      v(a, 1) -= im(a) * py;
-      v(a, 2) -= ii(a) * cross(arm_a(k, 0), arm_a(k, 1), px, py);
-    }
-  }
 };
 
 inline void Nscd::prepare(const Bodies& b, const Contacts& c) {
@@ -155,40 +115,18 @@ inline void Nscd::gather(const Bodies& b, const Contacts& c) {
   });
 }
 
-
-// Local update of contact k from the current body velocities: the new impulse.
-struct LocalUpdate {
-  RelVel rel;
-  mat2_v W;
-  vec2_v R;
-  real_v gap, mu;
-  double inv_dt;
-  KOKKOS_INLINE_FUNCTION void operator()(int k, double& rn, double& rt) const {
-    double un, ut;
-    rel(k, un, ut);
-    double xin = un - W(k, 0) * R(k, 0) - W(k, 1) * R(k, 1);
-    double xit = ut - W(k, 2) * R(k, 0) - W(k, 3) * R(k, 1);
-    // Gap prediction: an open contact may close by gap/dt during the step.
-    if (gap(k) > 0) xin += gap(k) * inv_dt;
-    local_solve(W(k, 0), W(k, 1), W(k, 2), W(k, 3), xin, xit, mu(k), rn, rt);
+// One Gauss-Seidel iteration: the colours in order (reversed on even iterations when
+// alternating), all contacts or the compacted active ones.
+inline void Nscd::sweep(const Bodies& b, int it, bool full, bool mark, double omega, double threshold) {
+  PackedSweep s{packed.body, packed.data, packed.list, b.v, b.inv_mass, b.inv_inertia, b.reach, packed.stamp,
+                omega, threshold, it, !full, mark};
+  const std::vector<int>& lo = full ? colour_lo_ : active_lo_;
+  const int nc = colouring.ncolours;
+  const bool reverse = opt.alternate && it % 2 == 0;
+  for (int i = 0; i < nc; ++i) {
+    const int col = reverse ? nc - 1 - i : i;
+    if (lo[col + 1] > lo[col]) Kokkos::parallel_for("Nscd::gauss_seidel_colour", range_t(lo[col], lo[col + 1]), s);
   }
-};
-
-inline void Nscd::sweep_colour(const Bodies& b, const Contacts& c, int colour, double dt) {
-  auto ord = colouring.order;
-  auto R = c.impulse;
-  RelVel rel{c.body, c.normal, c.arm_a, c.arm_b, b.v};
-  LocalUpdate upd{rel, c.delassus, c.impulse, c.gap, c.mu, 1.0 / dt};
-  ApplyImpulse apply{c.body, c.normal, c.arm_a, c.arm_b, b.v, b.inv_mass, b.inv_inertia};
-  Kokkos::parallel_for("Nscd::gauss_seidel_colour", range_t(colour_lo_[colour], colour_lo_[colour + 1]),
-                       KOKKOS_LAMBDA(int e) {
-                         int k = ord(e);
-                         double rn, rt;
-                         upd(k, rn, rt);
-                         apply(k, rn - R(k, 0), rt - R(k, 1));
-                         R(k, 0) = rn;
-                         R(k, 1) = rt;
-                       });
 }
 
 // All contacts from the same velocities, relaxed, then velocities rebuilt per body.
@@ -197,7 +135,7 @@ inline void Nscd::jacobi_iteration(const Bodies& b, const Contacts& c, double dt
   auto rn_ = r_next, R = c.impulse;
   RelVel rel{c.body, c.normal, c.arm_a, c.arm_b, b.v};
   LocalUpdate upd{rel, c.delassus, c.impulse, c.gap, c.mu, 1.0 / dt};
-  const double w = relaxation;
+  const double w = opt.relaxation;
   Kokkos::parallel_for("Nscd::jacobi_local", range_t(0, c.n), KOKKOS_LAMBDA(int k) {
     double rn, rt;
     upd(k, rn, rt);
@@ -258,29 +196,100 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
   prepare(b, c);
   gather(b, c);  // warm-started impulses act on the free velocities
   if (c.n == 0) return st;
-  const bool gs = solver == "gauss_seidel";
+  const bool gs = opt.solver == "gauss_seidel";
   if (gs && !colours_valid_) {
     colours_valid_ = true;
-    colouring.run(b, c, inc);
+    // Persisting contacts keep their colours while the colour count stays within a
+    // quarter of a fresh colouring's (more colours: more launches, smaller colours).
+    colouring.run(b, c, inc, opt.incremental_colours && keep_colours);
+    if (opt.incremental_colours && keep_colours && 4 * colouring.ncolours > 5 * colouring.fresh_colours_ + 8)
+      colouring.run(b, c, inc, false);
     // Only the ncolours + 1 offsets cross to the host, into a vector kept across steps.
     colour_lo_.resize(colouring.ncolours + 1);
     Kokkos::View<int*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>> lo(colour_lo_.data(),
                                                                                        colour_lo_.size());
     Kokkos::deep_copy(lo, Kokkos::subview(colouring.colour_start, Kokkos::make_pair(0, colouring.ncolours + 1)));
   }
-  if (gs) st.colours = colouring.ncolours;
+  if (gs) {
+    st.colours = colouring.ncolours;
+    packed.reserve(c.n, b.n, colouring.ncolours);
+    packed.pack(c, colouring.order, dt);
+    if (opt.active_set) Kokkos::deep_copy(packed.stamp, 0);
+  }
   st.topology_reused = !rebuild;
   if (int(v_prev.extent(0)) != b.n) v_prev = vec3_v("Nscd::v_prev", b.n);
-  for (int it = 1; it <= max_iterations; ++it) {
-    Kokkos::deep_copy(v_prev, b.v);
-    if (gs)
-      for (int col = 0; col < colouring.ncolours; ++col) sweep_colour(b, c, col, dt);
-    else
-      jacobi_iteration(b, c, dt);
+  const int k = std::max(1, opt.check_every);
+  const bool active = gs && opt.active_set;
+  const double threshold = opt.active_fraction * opt.tol / dt;
+  double omega = opt.omega, last_err = -1;
+  int last_it = 0;
+  bool confirm = false;  // the next iteration is a full, measured one (active set)
+  st.converged = false;
+  Kokkos::fence();
+  Kokkos::Timer clock;
+  for (int it = 1; it <= opt.max_iterations; ++it) {
+    bool full = !active || it == 1 || confirm;
+    int n_active = c.n;
+    if (!full) {
+      n_active = packed.compact(c.n, it, colouring.colour_start, colouring.ncolours, active_lo_);
+      if (n_active == 0) {  // nothing moved: confirm with a full sweep now
+        full = true;
+        confirm = true;
+        n_active = c.n;
+      }
+    }
+    if (gs && full && opt.fused && !active) {
+      // Up to the next measured iteration in one launch.
+      const int it1 = std::min(opt.max_iterations, (it + k - 1) / k * k);
+      FusedIterations f{PackedSweep{packed.body, packed.data, packed.list, b.v, b.inv_mass, b.inv_inertia, b.reach,
+                                    packed.stamp, omega, threshold, it, false, false},
+                        colouring.colour_start, colouring.ncolours, it, it1, b.n, opt.alternate, true, v_prev};
+      f.run();
+      st.updates += double(c.n) * (it1 - it + 1);
+      it = it1;
+    } else {
+      const bool measure = confirm || it % k == 0 || it == opt.max_iterations;
+      if (!measure) {
+        if (gs) sweep(b, it, full, active, omega, threshold);
+        else jacobi_iteration(b, c, dt);
+        st.updates += n_active;
+        st.iterations = it;
+        continue;
+      }
+      Kokkos::deep_copy(v_prev, b.v);
+      if (gs) sweep(b, it, full, active, omega, threshold);
+      else jacobi_iteration(b, c, dt);
+      st.updates += n_active;
+    }
     st.iterations = it;
     st.error = change(b, dt);
-    if (st.error < tol) break;
+    const bool was_confirm = confirm;
+    confirm = false;
+    if (st.error < opt.tol) {
+      if (full) {
+        st.converged = true;
+        break;
+      }
+      confirm = true;  // the active set says converged: one full sweep must agree
+      continue;
+    }
+    if (was_confirm) continue;  // a confirming sweep is not part of the rate
+    if (last_err > 0) {
+      st.ratio = std::pow(st.error / last_err, 1.0 / (it - last_it));
+      // Over-relaxation that makes the change grow falls back to plain Gauss-Seidel.
+      if (omega != 1.0 && st.error > 2.0 * last_err) omega = 1.0;
+      // Stagnation: at this rate the cap comes first, so stop and let the caller split.
+      if (opt.stagnation_exit && it >= 4 * k) {
+        const double left = st.ratio < 1 ? std::log(opt.tol / st.error) / std::log(st.ratio) : 1e300;
+        if (it + left > opt.max_iterations) break;
+      }
+    }
+    last_err = st.error;
+    last_it = it;
   }
+  if (gs) packed.unpack(c, colouring.order);
+  Kokkos::fence();
+  st.sweep_seconds = clock.seconds();
   st.penetration = predicted_penetration(b, c, dt);
   return st;
 }

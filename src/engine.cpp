@@ -198,29 +198,78 @@ int Engine::warm_start(double dt) {
   return hits;
 }
 
-void Engine::substep(double dt, StepStats& st) {
+// Largest overlap of the detected contacts, from the positions: -min(gap).
+double Engine::measured_overlap() const {
+  auto gap = contacts.gap;
+  double m = 0;
+  Kokkos::parallel_reduce(
+      "Engine::measured_overlap", range_t(0, contacts.n),
+      KOKKOS_LAMBDA(int k, double& o) {
+        if (-gap(k) > o) o = -gap(k);
+      },
+      Kokkos::Max<double>(m));
+  return m;
+}
+
+// One sub-step: detect, warm start, solve, integrate. A solve that reaches the cap is
+// redone as two sub-steps of dt/2 with tol/2 (up to max_splits levels), as the
+// reference codes do; past the last level it is accepted and counted.
+void Engine::substep(double dt, int level, StepStats& st) {
   // Settings may change between steps (tests, stages): the solver reads them here.
-  nscd_.solver = settings.solver;
-  nscd_.tol = settings.tol;
-  nscd_.max_iterations = settings.max_iterations;
-  nscd_.relaxation = settings.relaxation;
+  NscdOptions& o = nscd_.opt;
+  o.solver = settings.solver;
+  o.tol = std::ldexp(settings.tol, -level);
+  o.max_iterations = settings.max_iterations;
+  o.relaxation = settings.relaxation;
+  o.omega = settings.omega;
+  o.alternate = settings.alternate_order;
+  o.check_every = settings.check_every;
+  o.active_set = settings.active_set;
+  o.active_fraction = settings.active_fraction;
+  o.stagnation_exit = settings.stagnation_exit;
+  o.fused = settings.fused_sweep;
+  o.incremental_colours = settings.incremental_colours;
   Kokkos::Timer clock;
   detector_.run(bodies, disks, segments, materials, settings.alert * r_min, contacts);
+  st.max_overlap = std::max(st.max_overlap, measured_overlap());
   // The same contact keys as the last solve (sorted rows): the incidence lists and the
   // colours depend on nothing else, so the solver keeps them.
   const int persisting = warm_start(dt);
   nscd_.same_topology = persisting == contacts.n && warm.n == contacts.n;
+  nscd_.keep_colours = warm.n > 0;  // no warm start across a rebuild: colour afresh too
+  const bool may_split = level < settings.max_splits;
+  if (may_split) {
+    if (int(v_start_.extent(0)) != bodies.n) v_start_ = vec3_v("Engine::v_start", bodies.n);
+    Kokkos::deep_copy(v_start_, bodies.v);
+  }
   Kokkos::fence();
   timers.detect += clock.seconds();
   clock.reset();
   st.nscd = nscd_.solve(bodies, contacts, dt);
   Kokkos::fence();
   timers.solve += clock.seconds();
-  timers.contact_updates += double(st.nscd.contacts) * st.nscd.iterations;
+  timers.sweep += st.nscd.sweep_seconds;
+  timers.contact_updates += st.nscd.updates;
   st.total_iterations += st.nscd.iterations;
   if (!export_path.empty()) {
     write_fclib(export_path, *this, dt);
     export_path.clear();
+  }
+  if (!st.nscd.converged && may_split) {
+    // Nothing moved yet: back to the sub-step's start velocity, then two halves.
+    Kokkos::deep_copy(bodies.v, v_start_);
+    ++st.splits;
+    ++st.substeps;
+    for (int half = 0; half < 2; ++half) {
+      sum_disk_forces(bodies, disks);
+      free_velocity(bodies, settings.gx, settings.gy, 0.5 * dt);
+      substep(0.5 * dt, level + 1, st);
+    }
+    return;
+  }
+  if (!st.nscd.converged) {
+    ++st.unconverged;
+    st.worst_error = std::max(st.worst_error, st.nscd.error);
   }
   clock.reset();
   update_positions(bodies, dt);
@@ -255,7 +304,7 @@ StepStats Engine::step(double dt) {
       sum_disk_forces(bodies, disks);
       free_velocity(bodies, settings.gx, settings.gy, h);
     }
-    substep(h, st);
+    substep(h, 0, st);
   }
   return st;
 }

@@ -31,7 +31,16 @@ struct EngineSettings {
   double tol = 1e-6;
   int max_iterations = 2000;
   std::string solver = "gauss_seidel";
-  double relaxation = 0.3;
+  double relaxation = 0.3;        // Jacobi
+  double omega = 1.0;             // Gauss-Seidel over-relaxation
+  bool alternate_order = false;   // reverse the colour order every other iteration
+  int check_every = 1;            // iterations between convergence checks
+  bool active_set = false;
+  double active_fraction = 0.1;
+  bool stagnation_exit = false;
+  bool fused_sweep = false;       // full iterations between checks in one launch
+  bool incremental_colours = false;  // persisting contacts keep their colours
+  int max_splits = 0;             // an unconverged step is redone as two of dt/2, tol/2
   bool warm_start = true;
   double alert = 0.5;            // fraction of the smallest radius
   double substep_fraction = 0.125;
@@ -41,8 +50,12 @@ struct EngineSettings {
 
 struct StepStats {
   NscdStats nscd;     // of the last sub-step; iterations summed over sub-steps
-  int substeps = 1;
-  int total_iterations = 0;
+  int substeps = 1;   // sub-steps solved and accepted (splits included)
+  int total_iterations = 0;  // over every solve, failed attempts included
+  int splits = 0;            // solves that failed and were redone as two halves
+  int unconverged = 0;       // sub-steps accepted at the cap after the last split
+  double worst_error = 0;    // their largest error (m)
+  double max_overlap = 0;    // largest overlap measured from the positions at detection (m)
 };
 
 class Engine {
@@ -53,6 +66,8 @@ class Engine {
   void set_rotation_frozen(bool frozen);  // all movable bodies
   void set_segment_active(int k, bool active);
   void set_friction(double mu_grain, double mu_wall);  // grain-grain, grain-wall
+  Colouring& colouring() { return nscd_.colouring; }  // its last colouring is checkpointed
+  const Colouring& colouring() const { return nscd_.colouring; }
 
   Bodies bodies;
   Disks disks;
@@ -65,7 +80,8 @@ class Engine {
   // Accumulated wall time of the phases (fenced) and local solves done, for perf/.
   struct Timers {
     double detect = 0, solve = 0, integrate = 0;
-    double contact_updates = 0;  // sum over sub-steps of contacts x iterations
+    double sweep = 0;            // the NSCD iterations alone
+    double contact_updates = 0;  // local solves done, over every sub-step
   } timers;  // if set, the next solved contact problem goes there (FCLIB)
 
   // Impulses of the last solve, by contact key (part of the checkpoint).
@@ -77,10 +93,12 @@ class Engine {
   } warm;
 
  private:
-  void substep(double dt, StepStats& st);
+  void substep(double dt, int level, StepStats& st);
+  double measured_overlap() const;
   int warm_start(double dt);
   Detector detector_;
   Nscd nscd_;
+  vec3_v v_start_;  // velocities at the start of a sub-step, for a split
 };
 
 }  // namespace talus

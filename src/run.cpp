@@ -35,6 +35,17 @@ void summarise_engine(Simulation& sim) {
   s.set("nscd.max_iterations_seen", double(sim.max_iterations_seen));
   s.set("nscd.max_penetration", sim.max_penetration);
   s.set("nscd.max_contacts", double(sim.max_contacts));
+  s.set("nscd.splits", double(sim.total_splits));
+  s.set("nscd.unconverged_steps", double(sim.unconverged_steps));
+  s.set("nscd.worst_unconverged_error", sim.worst_error);
+  s.set("nscd.max_overlap", sim.max_overlap);
+  const auto& tm = sim.engine.timers;
+  s.set("nscd.detect_seconds", tm.detect);
+  s.set("nscd.solve_seconds", tm.solve);
+  s.set("nscd.sweep_seconds", tm.sweep);
+  s.set("nscd.contact_updates", tm.contact_updates);
+  s.set("run.stepping_seconds", sim.stepping_seconds);
+  s.set("run.steps_this_invocation", double(sim.steps_run));
   auto e = energies(sim.engine);
   s.set("final.ep", e.ep);
   s.set("final.ek", e.ek());

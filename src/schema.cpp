@@ -37,6 +37,31 @@ void register_grain_schema(Schema& s) {
   s.num("nscd/tol", 1e-6, "convergence: change of the velocity correction times dt, a length (m)", 1e-16, 1.0);
   s.integer("nscd/max_iterations", 2000, "iteration cap per step", 1, 100000000);
   s.num("nscd/jacobi_relaxation", 0.3, "relaxation of the Jacobi variant", 1e-3, 1.0);
+  s.num("nscd/omega", 1.0,
+        "over-relaxation of the coloured Gauss-Seidel (1: none); the relaxed impulse is projected back "
+        "onto the Coulomb cone, and a growing change falls back to 1 for the rest of the step",
+        0.05, 1.95);
+  s.flag("nscd/alternate_order", false, "Gauss-Seidel: sweep the colours in reverse order every other iteration");
+  s.integer("nscd/check_every", 1, "iterations between two convergence checks (one reduction each)", 1, 100000);
+  s.flag("nscd/active_set", false,
+         "Gauss-Seidel: sweep only contacts one of whose bodies moved in the last iteration; convergence "
+         "is accepted only after a full confirming sweep");
+  s.num("nscd/active_fraction", 0.1,
+        "active set: a body moved when a contact changed its velocity by more than this fraction of tol/dt",
+        0.0, 1.0);
+  s.flag("nscd/stagnation_exit", false,
+         "stop a solve early when the measured rate of change cannot reach tol within max_iterations "
+         "(the step is then split, or accepted and counted)");
+  s.flag("nscd/fused_sweep", false,
+         "Gauss-Seidel without active set: run the iterations between two checks in one launch (one team, "
+         "a barrier between colours) instead of one launch per colour; same result");
+  s.flag("nscd/incremental_colours", false,
+         "Gauss-Seidel: contacts that persist from the last step keep their colour and only new contacts "
+         "are coloured (a fresh colouring when the count grows by a quarter); the colouring is checkpointed");
+  s.integer("nscd/max_splits", 0,
+            "a solve that does not converge is redone as two sub-steps of dt/2 and tol/2, at most this many "
+            "levels deep; past that it is accepted and counted (summary: nscd.unconverged_steps)",
+            0, 20);
   s.flag("nscd/warm_start", true, "start each step from the previous impulses (matched by contact key)");
   s.num("nscd/alert", 0.5, "alert distance as a fraction of the smallest disk radius", 0.0, 10.0);
   s.num("nscd/substep_fraction", 0.125,
@@ -83,6 +108,16 @@ void register_grain_schema(Schema& s) {
         "grain-grain and grain-wall friction while the sample is made (deposit and settling); 0 packs "
         "densely (porosity ~0.24, as the paper's samples); the collapse uses physics/friction_*",
         0.0, 10.0);
+  s.num("column/preparation_dt", 0.0,
+        "time step while the sample is made (0: nscd/dt); sub-steps still bound each move, so a larger "
+        "step costs accuracy only where grains are slow (s)", 0.0, 1.0);
+  s.num("column/preparation_substep_fraction", 0.0,
+        "sub-step fraction while the sample is made (0: nscd/substep_fraction); the alert distance grows "
+        "with it (preparation_alert)", 0.0, 1.0);
+  s.num("column/preparation_alert", 0.0,
+        "alert distance while the sample is made, fraction of the smallest radius (0: nscd/alert, or "
+        "2.5 x preparation_substep_fraction when that is larger)", 0.0, 10.0);
+  s.num("column/preparation_tol", 0.0, "nscd/tol while the sample is made (0: nscd/tol) (m)", 0.0, 1.0);
   s.num("column/settle_ke", 1e-5, "a settling stage ends when E_k/(M g d) is below this", 1e-14, 1.0);
   s.num("column/settle_max_time", 2.0, "longest time of one settling stage (s)", 1e-3, 1e3);
   s.num("column/rest_ke", 1e-5, "the collapse ends when E_k/(M g d) is below this (after t > tau)",

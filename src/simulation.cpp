@@ -38,6 +38,15 @@ EngineSettings engine_settings(const Deck& deck) {
   s.max_iterations = deck.integer("nscd/max_iterations");
   s.solver = deck.text("nscd/solver");
   s.relaxation = deck.num("nscd/jacobi_relaxation");
+  s.omega = deck.num("nscd/omega");
+  s.alternate_order = deck.flag("nscd/alternate_order");
+  s.check_every = deck.integer("nscd/check_every");
+  s.active_set = deck.flag("nscd/active_set");
+  s.active_fraction = deck.num("nscd/active_fraction");
+  s.stagnation_exit = deck.flag("nscd/stagnation_exit");
+  s.fused_sweep = deck.flag("nscd/fused_sweep");
+  s.incremental_colours = deck.flag("nscd/incremental_colours");
+  s.max_splits = deck.integer("nscd/max_splits");
   s.warm_start = deck.flag("nscd/warm_start");
   s.alert = deck.num("nscd/alert");
   s.substep_fraction = deck.num("nscd/substep_fraction");
@@ -51,7 +60,7 @@ Simulation::Simulation(const Deck& d, Output& o)
     : deck(d), out(o), engine(engine_settings(d)), dt(d.num("nscd/dt")) {
   wall_start_ = wall_last_progress_ = wall_now();
   base_columns_ = {"time",     "step",   "stage",   "ep",          "ekx",     "eky",     "ekr",
-                   "iterations", "error", "contacts", "colours", "penetration", "substeps"};
+                   "iterations", "error", "contacts", "colours", "penetration", "substeps", "overlap", "splits", "unconverged"};
 }
 
 void Simulation::start() {
@@ -79,7 +88,10 @@ void Simulation::write_series_row() {
                         double(last.nscd.contacts),
                         double(last.nscd.colours),
                         last.nscd.penetration,
-                        double(last.substeps)};
+                        double(last.substeps),
+                        last.max_overlap,
+                        double(last.splits),
+                        double(last.unconverged)};
   if (extra_values) {
     auto x = extra_values();
     r.insert(r.end(), x.begin(), x.end());
@@ -135,6 +147,12 @@ Simulation::Result Simulation::advance(double t_end, const std::function<bool()>
   const double max_wall = deck.num("run/max_wall_time");
   const int export_step = deck.integer("run/export_contact_step");
   const long max_steps = deck.integer("run/max_steps");
+  // Wall time of the stepping itself (perf/): every way out of this loop adds it.
+  struct Stepping {
+    double& total;
+    double t0 = wall_now();
+    ~Stepping() { total += wall_now() - t0; }
+  } stepping{stepping_seconds};
   while (time < t_end - 0.5 * dt) {
     if (step + 1 == export_step && out.writer()) engine.export_path = out.path("contact_problem.h5");
     if (before_step) before_step();
@@ -144,6 +162,10 @@ Simulation::Result Simulation::advance(double t_end, const std::function<bool()>
     total_iterations += last.total_iterations;
     total_steps_solved += last.substeps;
     max_iterations_seen = std::max(max_iterations_seen, last.nscd.iterations);
+    total_splits += last.splits;
+    unconverged_steps += last.unconverged;
+    worst_error = std::max(worst_error, last.worst_error);
+    max_overlap = std::max(max_overlap, last.max_overlap);
     max_penetration = std::max(max_penetration, last.nscd.penetration);
     max_contacts = std::max(max_contacts, last.nscd.contacts);
     last_error = last.nscd.error;
@@ -162,10 +184,10 @@ Simulation::Result Simulation::advance(double t_end, const std::function<bool()>
       checkpoint();
       next_checkpoint_ = time;
     }
-    ++steps_this_run_;
+    ++steps_run;
     // Every rank stops at the same step: the coupled fluid step is collective.
     int stop = interrupted() || (max_wall > 0 && wall_now() - wall_start_ > max_wall) ||
-               (max_steps > 0 && steps_this_run_ >= max_steps);
+               (max_steps > 0 && steps_run >= max_steps);
     MPI_Allreduce(MPI_IN_PLACE, &stop, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
     if (stop) {
       check_finite();

@@ -61,12 +61,17 @@ class Simulation {
   double max_penetration = 0;
   int max_contacts = 0;
   double last_error = 0;
+  long total_splits = 0;       // solves redone as two halves
+  long unconverged_steps = 0;  // sub-steps accepted at the cap
+  double worst_error = 0;      // their largest error (m)
+  double max_overlap = 0;      // largest overlap measured from positions (m)
+  double stepping_seconds = 0; // wall time inside advance() in this invocation
+  long steps_run = 0;          // steps of this invocation
   StepStats last;
 
  private:
   void progress(double t_end);
   void check_finite();
-  long steps_this_run_ = 0;
   int snapshot_index_ = 0;
   double next_snapshot_ = 0;
   double next_checkpoint_ = 0;

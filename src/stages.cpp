@@ -122,11 +122,18 @@ std::string sample_key(const Deck& deck) {
   os.precision(17);
   for (const char* k : {"column/width", "column/aspect_ratio", "column/disk_diameter", "column/polydispersity",
                         "column/four_disk_fraction", "column/theta0", "column/theta_spread", "column/settle_ke",
-                        "column/settle_max_time", "column/floor_length", "column/preparation_friction", "physics/density", "physics/friction_grain",
+                        "column/settle_max_time", "column/floor_length", "column/preparation_friction", "column/preparation_dt", "column/preparation_substep_fraction",
+                        "column/preparation_alert", "column/preparation_tol", "physics/density", "physics/friction_grain",
                         "physics/friction_wall", "nscd/dt", "nscd/tol", "nscd/alert", "nscd/substep_fraction"})
     os << deck.num(k) << ";";
   os << deck.text("column/orientation") << ";" << deck.integer("run/seed") << ";" << deck.text("nscd/solver") << ";"
      << deck.integer("nscd/max_iterations") << ";" << deck.array("physics/gravity")[1];
+  // Solver options change the trajectory of the preparation, hence the sample.
+  os << ";" << deck.num("nscd/omega") << ";" << deck.num("nscd/active_fraction") << ";" << deck.integer("nscd/check_every")
+     << ";" << deck.integer("nscd/max_splits") << ";" << deck.flag("nscd/alternate_order") << ";"
+     << deck.flag("nscd/active_set") << ";" << deck.flag("nscd/stagnation_exit") << ";"
+     << deck.flag("nscd/incremental_colours");
+  // nscd/fused_sweep is left out: it gives the same result bit for bit.
   // FNV-1a: a stable name for the sample file.
   unsigned long long h = 1469598103934665603ull;
   for (char ch : os.str()) h = (h ^ (unsigned char)ch) * 1099511628211ull;
@@ -220,10 +227,15 @@ int run_column(Simulation& sim, bool restart) {
   auto settle = [&](int stage, const std::string& name) -> bool {
     sim.stage = stage;
     sim.stage_name = name;
+    const double wall0 = sim.stepping_seconds;
+    const long steps0 = sim.step, solves0 = sim.total_steps_solved, it0 = sim.total_iterations;
     auto r = sim.advance(sim.stage_marks[0] + settle_max, settled);
     if (r == Simulation::Result::Interrupted) return false;
-    out.log(name + " ended at t = " + std::to_string(sim.time) + " s, E_k/(M g d) = " +
-            std::to_string(relative_ke(sim.engine, d)));
+    std::ostringstream os;
+    os << name << " ended at t = " << sim.time << " s, E_k/(M g d) = " << relative_ke(sim.engine, d) << " ("
+       << sim.step - steps0 << " steps, " << sim.total_steps_solved - solves0 << " sub-steps, "
+       << sim.total_iterations - it0 << " iterations, " << sim.stepping_seconds - wall0 << " s)";
+    out.log(os.str());
     return true;
   };
 
@@ -258,6 +270,20 @@ int run_column(Simulation& sim, bool restart) {
   // Samples are made with their own friction (dense packing), collapses with the physics one.
   const double mu_prep = deck.num("column/preparation_friction");
   if (!in_collapse) sim.engine.set_friction(mu_prep, mu_prep);
+  // The sample may be made with its own sub-steps, alert distance and tolerance: the
+  // collapse settings come back at the release.
+  const EngineSettings collapse_settings = sim.engine.settings;
+  const double collapse_dt = sim.dt;
+  if (!in_collapse) {
+    if (deck.num("column/preparation_dt") > 0) sim.dt = deck.num("column/preparation_dt");
+    auto& es = sim.engine.settings;
+    const double f = deck.num("column/preparation_substep_fraction"), al = deck.num("column/preparation_alert");
+    const double tp = deck.num("column/preparation_tol");
+    if (f > 0) es.substep_fraction = f;
+    if (al > 0) es.alert = al;
+    else if (f > 0) es.alert = std::max(es.alert, 2.5 * f);
+    if (tp > 0) es.tol = tp;
+  }
   if (sim.stage == kDeposit) {
     out.log("deposit: " + std::to_string(col.grains.size()) + " artificial disks of the grains' lengths");
     if (!settle(kDeposit, "deposit")) return 3;
@@ -292,6 +318,8 @@ int run_column(Simulation& sim, bool restart) {
     sim.stage_marks[3] = 1.0 - solid / (col.L0 * H0);
     if (out.writer()) save_sample(out.path("sample.h5"), sim.engine);  // the released column
     out.summary().set("sample.state_hash", state_hash(sim.engine));
+    sim.engine.settings = collapse_settings;
+    sim.dt = collapse_dt;
     sim.engine.set_friction(sim.engine.settings.mu_grain, sim.engine.settings.mu_wall);
     sim.engine.set_segment_active(2, false);  // release: remove the right wall
     sim.stage = kCollapse;

@@ -36,9 +36,29 @@ set(TALUS_DECKS_OK ${CMAKE_SOURCE_DIR}/tests/decks_ok)
 talus_script_test(determinism_threads determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
                   LABELS physics regression)
 
+# ... and with each option of the Gauss-Seidel solver (over-relaxation with alternating
+# colour order, active set, checks every k iterations with stagnation exit and splits).
+talus_script_test(determinism_threads_overrelaxed determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
+                  "SETS=nscd/omega=1.4|nscd/alternate_order=true" LABELS physics regression)
+talus_script_test(determinism_threads_active_set determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
+                  "SETS=nscd/active_set=true" LABELS physics regression)
+talus_script_test(determinism_threads_checked determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
+                  "SETS=nscd/check_every=5|nscd/stagnation_exit=true|nscd/max_splits=2|nscd/max_iterations=40"
+                  LABELS physics regression)
+talus_script_test(determinism_threads_fused determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
+                  "SETS=nscd/fused_sweep=true|nscd/check_every=4|nscd/omega=1.3" LABELS physics regression)
+
 # Restart: interrupted (max_wall_time) then resumed equals one uninterrupted run.
 talus_script_test(restart_equals_uninterrupted restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
                   LABELS regression)
+
+# ... with the history-dependent options too: incremental colours (checkpointed), the
+# active set, alternating order, checks every k iterations and splits.
+talus_script_test(restart_equals_uninterrupted_options restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
+                  "SETS=nscd/incremental_colours=true|nscd/active_set=true|nscd/alternate_order=true|nscd/check_every=3|nscd/max_splits=2|nscd/max_iterations=60"
+                  LABELS regression)
+talus_script_test(determinism_threads_incremental determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
+                  "SETS=nscd/incremental_colours=true|nscd/active_set=true|nscd/alternate_order=true" LABELS physics regression)
 
 # Runout grows with H0/L0 (two tiny columns).
 talus_script_test(runout_grows_with_aspect_ratio runout_trend.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml

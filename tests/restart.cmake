@@ -1,5 +1,13 @@
-# An interrupted run resumed from its checkpoint ends exactly as an uninterrupted one.
-execute_process(COMMAND ${TALUS} run ${DECK} --out ${OUT}_full --quiet RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
+# An interrupted run resumed from its checkpoint ends exactly as an uninterrupted one
+# (SETS: optional "key=value|key=value" overrides for every run).
+set(sets "")
+if(SETS)
+  string(REPLACE "|" ";" kvs "${SETS}")
+  foreach(kv ${kvs})
+    list(APPEND sets --set ${kv})
+  endforeach()
+endif()
+execute_process(COMMAND ${TALUS} run ${DECK} --out ${OUT}_full --quiet ${sets} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "uninterrupted run failed (${rc}): ${o}${e}")
 endif()
@@ -9,7 +17,7 @@ string(REGEX MATCH "\"steps\": ([0-9]+)" m "${s}")
 math(EXPR late "${CMAKE_MATCH_1} * 9 / 10")
 foreach(stop 900 ${late})
   file(REMOVE_RECURSE ${OUT}_${stop})
-  execute_process(COMMAND ${TALUS} run ${DECK} --out ${OUT}_${stop} --quiet --set run/max_steps=${stop}
+  execute_process(COMMAND ${TALUS} run ${DECK} --out ${OUT}_${stop} --quiet ${sets} --set run/max_steps=${stop}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
   if(NOT rc EQUAL 3 OR NOT EXISTS ${OUT}_${stop}/checkpoint.h5)
     message(FATAL_ERROR "the stopped run should exit 3 with a checkpoint (got ${rc}): ${o}${e}")
@@ -22,7 +30,7 @@ foreach(stop 900 ${late})
   if(stop EQUAL 900 AND NOT released EQUAL -1)
     message(FATAL_ERROR "the run stopped after 900 steps should be in the sample stages")
   endif()
-  execute_process(COMMAND ${TALUS} run ${DECK} --out ${OUT}_${stop} --quiet --restart
+  execute_process(COMMAND ${TALUS} run ${DECK} --out ${OUT}_${stop} --quiet ${sets} --restart
                   RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "resumed run failed (${rc}): ${o}${e}")

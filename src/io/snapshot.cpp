@@ -138,6 +138,10 @@ struct CheckpointIO {
     f.attr("max_penetration", s.max_penetration);
     f.attr("max_contacts", double(s.max_contacts));
     f.attr("max_iterations_seen", double(s.max_iterations_seen));
+    f.attr("total_splits", double(s.total_splits));
+    f.attr("unconverged_steps", double(s.unconverged_steps));
+    f.attr("worst_error", s.worst_error);
+    f.attr("max_overlap", s.max_overlap);
     f.write("stage_marks", s.stage_marks.data(), {s.stage_marks.size()});
     f.group("bodies");
     f.group("disks");
@@ -165,6 +169,11 @@ struct CheckpointIO {
     f.write_view("segments/gate", sg.gate, sg.n);
     f.write_view("warm_key", e.warm.key, e.warm.n);
     f.write_view("warm_impulse", e.warm.impulse, e.warm.n);
+    const auto& col = e.colouring();
+    f.attr("colour_n", double(col.prev_n_));
+    f.attr("colour_fresh", double(col.fresh_colours_));
+    f.write_view("colour_key", col.prev_key_, col.prev_n_);
+    f.write_view("colour", col.prev_colour_, col.prev_n_);
     const auto& ser = s.out.series();
     std::vector<double> rows;
     for (size_t i = 0; i < ser.rows(); ++i) rows.insert(rows.end(), ser.row_at(i).begin(), ser.row_at(i).end());
@@ -184,6 +193,10 @@ struct CheckpointIO {
     s.max_penetration = f.attr_num("max_penetration");
     s.max_contacts = int(f.attr_num("max_contacts"));
     s.max_iterations_seen = int(f.attr_num("max_iterations_seen"));
+    s.total_splits = long(f.attr_num("total_splits"));
+    s.unconverged_steps = long(f.attr_num("unconverged_steps"));
+    s.worst_error = f.attr_num("worst_error");
+    s.max_overlap = f.attr_num("max_overlap");
     e.r_min = f.attr_num("r_min");
     auto marks = f.dims("stage_marks");
     s.stage_marks.assign(marks[0], 0.0);
@@ -228,6 +241,14 @@ struct CheckpointIO {
     e.warm.dt = f.attr_num("warm_dt");
     e.warm.key = f.read_view<key_v>("warm_key", "Engine::old_key");
     e.warm.impulse = f.read_view<vec2_v>("warm_impulse", "Engine::old_impulse");
+    auto& col = e.colouring();
+    col.prev_n_ = 0;  // checkpoints written before incremental colours: colour afresh
+    if (f.exists("colour_key")) {
+      col.prev_n_ = int(f.attr_num("colour_n"));
+      col.fresh_colours_ = int(f.attr_num("colour_fresh"));
+      col.prev_key_ = f.read_view<key_v>("colour_key", "Colouring::prev_key");
+      col.prev_colour_ = f.read_view<int_v>("colour", "Colouring::prev_colour");
+    }
     e.contacts = Contacts();
     refresh_disks(b, d);
     auto dims = f.dims("series");

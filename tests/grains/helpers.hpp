@@ -1,6 +1,9 @@
 #pragma once
 // Small builders shared by the grain tests.
 #include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "engine.hpp"
@@ -36,6 +39,37 @@ inline HostBodies read(const Engine& e) {
   return h;
 }
 
+// TALUS_NSCD_VARIANT selects a solver option bundle, so the same physics tests run with
+// each option of the coloured Gauss-Seidel (tests/grains/CMakeLists.txt).
+inline void apply_variant(EngineSettings& s) {
+  const char* v = std::getenv("TALUS_NSCD_VARIANT");
+  const std::string name = v ? v : "";
+  if (name.empty() || name == "baseline") return;
+  if (name == "overrelaxed") {
+    s.omega = 1.4;
+    s.alternate_order = true;
+  } else if (name == "active_set") {
+    s.active_set = true;
+  } else if (name == "checked") {
+    s.check_every = 5;
+    s.stagnation_exit = true;
+    s.max_splits = 2;
+  } else if (name == "fused") {
+    s.omega = 1.4;
+    s.alternate_order = true;
+    s.check_every = 5;
+    s.fused_sweep = true;
+  } else if (name == "fast") {
+    s.omega = 1.4;
+    s.alternate_order = true;
+    s.active_set = true;
+    s.check_every = 5;
+    s.max_splits = 2;
+  } else {
+    throw std::invalid_argument("unknown TALUS_NSCD_VARIANT " + name);
+  }
+}
+
 inline EngineSettings settings(double gx, double gy, double mu_grain, double mu_wall) {
   EngineSettings s;
   s.gx = gx;
@@ -45,6 +79,7 @@ inline EngineSettings settings(double gx, double gy, double mu_grain, double mu_
   s.tol = 1e-12;
   s.max_iterations = 10000;
   s.substep_fraction = 1.0;
+  apply_variant(s);
   return s;
 }
 

@@ -1,0 +1,177 @@
+// The options of the coloured Gauss-Seidel solver: over-relaxation stays on the cone,
+// the active set and the check interval keep the convergence criterion, an unconverged
+// step is split and counted.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "helpers.hpp"
+#include "kernels/nscd.hpp"
+
+namespace talus {
+namespace {
+
+double rnd(unsigned long long& s) {
+  s = s * 6364136223846793005ull + 1442695040888963407ull;
+  return double(s >> 11) * 0x1.0p-53;
+}
+
+TEST(Relaxation, OmegaOneIsTheIdentityAndRelaxedImpulsesStayOnTheCone) {
+  unsigned long long s = 5;
+  for (int trial = 0; trial < 5000; ++trial) {
+    const double mu = 0.1 + rnd(s), r0n = rnd(s), r0t = mu * r0n * (2 * rnd(s) - 1);
+    const double rn = 2 * rnd(s), rt = mu * rn * (2 * rnd(s) - 1);
+    double an = rn, at = rt;
+    relax_onto_cone(1.0, mu, r0n, r0t, an, at);
+    EXPECT_EQ(an, rn);
+    EXPECT_EQ(at, rt);
+    for (double w : {0.5, 1.3, 1.9}) {
+      double bn = rn, bt = rt;
+      relax_onto_cone(w, mu, r0n, r0t, bn, bt);
+      EXPECT_GE(bn, 0.0);
+      EXPECT_LE(std::fabs(bt), mu * bn * (1 + 1e-15));
+      const double fn = r0n + w * (rn - r0n), ft = r0t + w * (rt - r0t);
+      if (fn >= 0 && std::fabs(ft) <= mu * fn) {  // inside the cone: plain relaxation
+        EXPECT_EQ(bn, fn);
+        EXPECT_EQ(bt, ft);
+      }
+    }
+  }
+}
+
+// A pile of 40 3-disk grains settled in a box (at nscd/tol 1e-6), then given the
+// settings s: the contact problem of a resting pile.
+Engine settled_pile(const EngineSettings& s) {
+  auto settle = test::settings(0, -9.81, 0.9, 0.3);
+  settle.tol = 1e-6;
+  settle.substep_fraction = 0.125;
+  Engine e(settle);
+  unsigned long long seed = 77;
+  const double r = 1e-3, W = 0.03;
+  std::vector<BodySpec> b;
+  for (int i = 0; i < 40; ++i)
+    b.push_back(test::line(0.004 + 0.0075 * (i % 4) + 0.0003 * rnd(seed), 0.004 + 0.007 * (i / 4), 3, r,
+                           6.28 * rnd(seed), 1840.0));
+  e.build(b, {{0, 0, W, 0, 1, false}, {0, 0, 0, 0.3, 1, false}, {W, 0, W, 0.3, 1, false}});
+  for (int i = 0; i < 1500; ++i) e.step(2e-4);
+  e.settings = s;
+  return e;
+}
+
+EngineSettings pile_settings() {
+  auto s = test::settings(0, -9.81, 0.9, 0.3);
+  s.tol = 1e-8;
+  s.max_iterations = 5000;
+  s.substep_fraction = 0.125;
+  return s;
+}
+
+// Drops the velocity of grains [first, n) by 5 cm/s so that the next solve must work.
+void kick(Engine& e, int first = 0) {
+  auto v = e.bodies.v;
+  Kokkos::parallel_for(range_t(first, e.bodies.n), KOKKOS_LAMBDA(int k) { v(k, 1) -= 0.05; });
+}
+
+TEST(ActiveSet, DoesLessWorkAndStillMeetsTheCriterion) {
+  auto s = pile_settings();
+  s.omega = 1;
+  s.check_every = 1;
+  s.active_set = s.alternate_order = s.stagnation_exit = false;
+  s.max_splits = 0;
+  // The same pile twice (deterministic), then one step with the top grains kicked, with
+  // and without the active set: the disturbance stays local, so most contacts rest.
+  Engine full = settled_pile(s), act = settled_pile(s);
+  auto sa = s;
+  sa.active_set = true;
+  act.settings = sa;
+  kick(full, 36);
+  kick(act, 36);
+  auto a = act.step(2e-4), f = full.step(2e-4);
+  ASSERT_TRUE(a.nscd.converged);
+  ASSERT_TRUE(f.nscd.converged);
+  EXPECT_LT(a.nscd.error, sa.tol);  // the accepted iteration was a full sweep
+  // Some contacts were skipped (on this small pile the saving is a few per cent only:
+  // docs/performance.md measures it on a collapse).
+  EXPECT_LT(a.nscd.updates, double(a.nscd.contacts) * a.nscd.iterations);
+  EXPECT_EQ(f.nscd.updates, double(f.nscd.contacts) * f.nscd.iterations);
+  // Both solutions meet the same criterion: their velocities agree to a few tol / dt.
+  auto hf = test::read(full), ha = test::read(act);
+  double dv = 0;
+  for (size_t k = 0; k < hf.vx.size(); ++k) dv = std::max(dv, std::hypot(hf.vx[k] - ha.vx[k], hf.vy[k] - ha.vy[k]));
+  EXPECT_LT(dv * 2e-4, 100 * s.tol);
+}
+
+TEST(CheckEvery, ConvergedIterationCountsAreMultiplesOfK) {
+  auto s = pile_settings();
+  s.check_every = 7;
+  Engine e = settled_pile(s);
+  kick(e);
+  for (int i = 0; i < 20; ++i) {
+    auto st = e.step(2e-4);
+    ASSERT_TRUE(st.nscd.converged);
+    EXPECT_EQ(st.nscd.iterations % 7, 0) << st.nscd.iterations;
+  }
+}
+
+TEST(Split, CappedSolvesAreSplitThenAcceptedAndCounted) {
+  auto s = pile_settings();
+  s.max_iterations = 2;  // far too few: every solve of a loaded pile hits the cap
+  s.max_splits = 2;
+  Engine e = settled_pile(s);
+  kick(e);
+  auto st = e.step(2e-4);
+  ASSERT_EQ(st.substeps - st.splits, 1);  // a resting pile: one sub-step before splitting
+  // Each failed solve becomes two halves, two levels deep: 1 -> 2 -> 4 sub-steps.
+  EXPECT_EQ(st.splits, 3);
+  EXPECT_EQ(st.substeps, 4);
+  EXPECT_EQ(st.unconverged, 4);
+  EXPECT_GT(st.worst_error, s.tol / 4);
+  EXPECT_EQ(st.total_iterations, 7 * 2);  // 1 + 2 + 4 solves of 2 iterations
+  s.max_splits = 0;
+  e.settings = s;
+  kick(e);
+  st = e.step(2e-4);
+  EXPECT_EQ(st.splits, 0);
+  EXPECT_EQ(st.unconverged, st.substeps);
+}
+
+TEST(Stagnation, GivesUpBeforeTheCapWhenTheRateCannotReachTol) {
+  auto s = pile_settings();
+  s.tol = 1e-20;  // out of reach in 30 iterations at any rate this pile shows
+  s.max_iterations = 30;
+  s.stagnation_exit = true;
+  Engine e = settled_pile(s);
+  kick(e);
+  auto st = e.step(2e-4);
+  EXPECT_FALSE(st.nscd.converged);
+  EXPECT_LT(st.nscd.iterations, s.max_iterations);
+}
+
+// One launch per k iterations (one team, barriers between colours) is the per-colour
+// sweep, bit for bit, with and without over-relaxation and alternation.
+TEST(FusedSweep, EqualsThePerColourSweepBitForBit) {
+  for (double omega : {1.0, 1.4}) {
+    auto s = pile_settings();
+    s.omega = omega;
+    s.alternate_order = omega != 1.0;
+    s.check_every = 3;
+    Engine a = settled_pile(s), b = settled_pile(s);
+    b.settings.fused_sweep = true;
+    for (int i = 0; i < 5; ++i) {
+      kick(a);
+      kick(b);
+      auto sa = a.step(2e-4), sb = b.step(2e-4);
+      EXPECT_EQ(sa.total_iterations, sb.total_iterations);
+    }
+    auto ha = test::read(a), hb = test::read(b);
+    for (size_t k = 0; k < ha.vx.size(); ++k) {
+      ASSERT_EQ(ha.vx[k], hb.vx[k]) << k;
+      ASSERT_EQ(ha.vy[k], hb.vy[k]) << k;
+      ASSERT_EQ(ha.w[k], hb.w[k]) << k;
+      ASSERT_EQ(ha.x[k], hb.x[k]) << k;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace talus
