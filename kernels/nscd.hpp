@@ -22,6 +22,7 @@ struct NscdOptions {
   double relaxation = 0.3;        // Jacobi
   double omega = 1.0;             // Gauss-Seidel over-relaxation, in (0, 2)
   bool alternate = false;         // reverse the colour order every other iteration
+  int alternate_after = 0;        // ... once this many iterations did not converge
   int check_every = 1;            // iterations between convergence checks
   bool active_set = false;        // sweep only contacts whose bodies moved
   double active_fraction = 0.1;   // a body moved: change > fraction * tol / dt
@@ -122,7 +123,7 @@ inline void Nscd::sweep(const Bodies& b, int it, bool full, bool mark, double om
                 omega, threshold, it, !full, mark};
   const std::vector<int>& lo = full ? colour_lo_ : active_lo_;
   const int nc = colouring.ncolours;
-  const bool reverse = opt.alternate && it % 2 == 0;
+  const bool reverse = opt.alternate && it > opt.alternate_after && (it - opt.alternate_after) % 2 == 0;
   for (int i = 0; i < nc; ++i) {
     const int col = reverse ? nc - 1 - i : i;
     if (lo[col + 1] > lo[col]) Kokkos::parallel_for("Nscd::gauss_seidel_colour", range_t(lo[col], lo[col + 1]), s);
@@ -243,7 +244,8 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
       const int it1 = std::min(opt.max_iterations, (it + k - 1) / k * k);
       FusedIterations f{PackedSweep{packed.body, packed.data, packed.list, b.v, b.inv_mass, b.inv_inertia, b.reach,
                                     packed.stamp, omega, threshold, it, false, false},
-                        colouring.colour_start, colouring.ncolours, it, it1, b.n, opt.alternate, true, v_prev};
+                        colouring.colour_start, colouring.ncolours, it, it1, b.n, opt.alternate, opt.alternate_after,
+                        true, v_prev};
       f.run();
       st.updates += double(c.n) * (it1 - it + 1);
       it = it1;
@@ -279,7 +281,9 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
       // Over-relaxation that makes the change grow falls back to plain Gauss-Seidel.
       if (omega != 1.0 && st.error > 2.0 * last_err) omega = 1.0;
       // Stagnation: at this rate the cap comes first, so stop and let the caller split.
-      if (opt.stagnation_exit && it >= 4 * k) {
+      // Only past a quarter of the cap: the change of Gauss-Seidel is not monotone, and an
+      // early false alarm wastes the iterations done (measured: docs/performance.md).
+      if (opt.stagnation_exit && it >= 4 * k && 4 * it >= opt.max_iterations) {
         const double left = st.ratio < 1 ? std::log(opt.tol / st.error) / std::log(st.ratio) : 1e300;
         if (it + left > opt.max_iterations) break;
       }

@@ -165,7 +165,9 @@ struct FusedIterations {
   PackedSweep s;
   int_v lo;  // colour offsets
   int ncolours = 0, it0 = 1, it1 = 1, nbodies = 0;
-  bool alternate = false, copy_last = false;
+  bool alternate = false;
+  int alternate_after = 0;
+  bool copy_last = false;
   vec3_v v_prev;
 
   KOKKOS_INLINE_FUNCTION void operator()(const member_t& team) const {
@@ -176,7 +178,7 @@ struct FusedIterations {
         });
         team.team_barrier();
       }
-      const bool reverse = alternate && it % 2 == 0;
+      const bool reverse = alternate && it > alternate_after && (it - alternate_after) % 2 == 0;
       for (int i = 0; i < ncolours; ++i) {
         const int col = reverse ? ncolours - 1 - i : i;
         Kokkos::parallel_for(Kokkos::TeamThreadRange(team, lo(col), lo(col + 1)), [&](int e) { s(e); });

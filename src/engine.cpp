@@ -223,6 +223,7 @@ void Engine::substep(double dt, int level, StepStats& st) {
   o.relaxation = settings.relaxation;
   o.omega = settings.omega;
   o.alternate = settings.alternate_order;
+  o.alternate_after = settings.alternate_after;
   o.check_every = settings.check_every;
   o.active_set = settings.active_set;
   o.active_fraction = settings.active_fraction;

@@ -41,8 +41,11 @@ void register_grain_schema(Schema& s) {
         "over-relaxation of the coloured Gauss-Seidel (1: none); the relaxed impulse is projected back "
         "onto the Coulomb cone, and a growing change falls back to 1 for the rest of the step",
         0.05, 1.95);
-  s.flag("nscd/alternate_order", false, "Gauss-Seidel: sweep the colours in reverse order every other iteration");
-  s.integer("nscd/check_every", 1, "iterations between two convergence checks (one reduction each)", 1, 100000);
+  s.flag("nscd/alternate_order", true, "Gauss-Seidel: sweep the colours in reverse order every other iteration");
+  s.integer("nscd/alternate_after", 20,
+            "alternate only once this many iterations of the step did not converge (easy steps keep one order: "
+            "at rest, alternating slows the convergence)", 0, 100000000);
+  s.integer("nscd/check_every", 5, "iterations between two convergence checks (one reduction each)", 1, 100000);
   s.flag("nscd/active_set", false,
          "Gauss-Seidel: sweep only contacts one of whose bodies moved in the last iteration; convergence "
          "is accepted only after a full confirming sweep");
@@ -54,11 +57,12 @@ void register_grain_schema(Schema& s) {
          "(the step is then split, or accepted and counted)");
   s.flag("nscd/fused_sweep", false,
          "Gauss-Seidel without active set: run the iterations between two checks in one launch (one team, "
-         "a barrier between colours) instead of one launch per colour; same result");
-  s.flag("nscd/incremental_colours", false,
+         "a barrier between colours) instead of one launch per colour; same result; only on a machine whose "
+         "cores are not shared (its spinning barriers collapse when threads are descheduled)");
+  s.flag("nscd/incremental_colours", true,
          "Gauss-Seidel: contacts that persist from the last step keep their colour and only new contacts "
          "are coloured (a fresh colouring when the count grows by a quarter); the colouring is checkpointed");
-  s.integer("nscd/max_splits", 0,
+  s.integer("nscd/max_splits", 2,
             "a solve that does not converge is redone as two sub-steps of dt/2 and tol/2, at most this many "
             "levels deep; past that it is accepted and counted (summary: nscd.unconverged_steps)",
             0, 20);
@@ -108,6 +112,10 @@ void register_grain_schema(Schema& s) {
         "grain-grain and grain-wall friction while the sample is made (deposit and settling); 0 packs "
         "densely (porosity ~0.24, as the paper's samples); the collapse uses physics/friction_*",
         0.0, 10.0);
+  s.text("column/preparation_solver", "legacy",
+         "NSCD settings while the sample is made: legacy (one colour order, a check every iteration, fresh "
+         "colourings, no splits: the samples of the paper's porosity and a brick wall that stands) or nscd "
+         "(the deck's nscd section)", {"legacy", "nscd"});
   s.num("column/preparation_dt", 0.0,
         "time step while the sample is made (0: nscd/dt); sub-steps still bound each move, so a larger "
         "step costs accuracy only where grains are slow (s)", 0.0, 1.0);

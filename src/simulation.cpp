@@ -40,6 +40,7 @@ EngineSettings engine_settings(const Deck& deck) {
   s.relaxation = deck.num("nscd/jacobi_relaxation");
   s.omega = deck.num("nscd/omega");
   s.alternate_order = deck.flag("nscd/alternate_order");
+  s.alternate_after = deck.integer("nscd/alternate_after");
   s.check_every = deck.integer("nscd/check_every");
   s.active_set = deck.flag("nscd/active_set");
   s.active_fraction = deck.num("nscd/active_fraction");

@@ -129,10 +129,12 @@ std::string sample_key(const Deck& deck) {
   os << deck.text("column/orientation") << ";" << deck.integer("run/seed") << ";" << deck.text("nscd/solver") << ";"
      << deck.integer("nscd/max_iterations") << ";" << deck.array("physics/gravity")[1];
   // Solver options change the trajectory of the preparation, hence the sample.
-  os << ";" << deck.num("nscd/omega") << ";" << deck.num("nscd/active_fraction") << ";" << deck.integer("nscd/check_every")
+  os << ";" << deck.text("column/preparation_solver");
+  if (deck.text("column/preparation_solver") == "nscd")
+    os << ";" << deck.num("nscd/omega") << ";" << deck.num("nscd/active_fraction") << ";" << deck.integer("nscd/check_every")
      << ";" << deck.integer("nscd/max_splits") << ";" << deck.flag("nscd/alternate_order") << ";"
      << deck.flag("nscd/active_set") << ";" << deck.flag("nscd/stagnation_exit") << ";"
-     << deck.flag("nscd/incremental_colours");
+     << deck.flag("nscd/incremental_colours") << ";" << deck.integer("nscd/alternate_after");
   // nscd/fused_sweep is left out: it gives the same result bit for bit.
   // FNV-1a: a stable name for the sample file.
   unsigned long long h = 1469598103934665603ull;
@@ -283,6 +285,14 @@ int run_column(Simulation& sim, bool restart) {
     if (al > 0) es.alert = al;
     else if (f > 0) es.alert = std::max(es.alert, 2.5 * f);
     if (tp > 0) es.tol = tp;
+    if (deck.text("column/preparation_solver") == "legacy") {
+      // Measured: every option of the fast-flow solver, each alone, loosened the oriented
+      // sample (porosity 0.199 -> 0.205-0.213) and let its brick wall fall (docs/validation.md).
+      es.omega = 1;
+      es.alternate_order = es.active_set = es.fused_sweep = es.incremental_colours = es.stagnation_exit = false;
+      es.check_every = 1;
+      es.max_splits = 0;
+    }
   }
   if (sim.stage == kDeposit) {
     out.log("deposit: " + std::to_string(col.grains.size()) + " artificial disks of the grains' lengths");

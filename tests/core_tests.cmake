@@ -36,17 +36,19 @@ set(TALUS_DECKS_OK ${CMAKE_SOURCE_DIR}/tests/decks_ok)
 talus_script_test(determinism_threads determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
                   LABELS physics regression)
 
-# ... and with each option of the Gauss-Seidel solver (over-relaxation with alternating
-# colour order, active set, checks every k iterations with stagnation exit and splits).
+# ... and with each option of the Gauss-Seidel solver on top of the defaults (the
+# defaults: alternating order, fused launches, checks every 5, incremental colours, splits):
+# the solver before them (legacy), over-relaxation, the active set, tight caps.
 talus_script_test(determinism_threads_overrelaxed determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
-                  "SETS=nscd/omega=1.4|nscd/alternate_order=true" LABELS physics regression)
+                  "SETS=nscd/omega=1.4|nscd/max_iterations=200" LABELS physics regression)
 talus_script_test(determinism_threads_active_set determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
-                  "SETS=nscd/active_set=true" LABELS physics regression)
+                  "SETS=nscd/active_set=true|nscd/max_iterations=200" LABELS physics regression)
 talus_script_test(determinism_threads_checked determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
-                  "SETS=nscd/check_every=5|nscd/stagnation_exit=true|nscd/max_splits=2|nscd/max_iterations=40"
+                  "SETS=nscd/check_every=2|nscd/stagnation_exit=true|nscd/max_splits=2|nscd/max_iterations=12"
                   LABELS physics regression)
-talus_script_test(determinism_threads_fused determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
-                  "SETS=nscd/fused_sweep=true|nscd/check_every=4|nscd/omega=1.3" LABELS physics regression)
+talus_script_test(determinism_threads_legacy determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
+                  "SETS=nscd/fused_sweep=false|nscd/check_every=1|nscd/alternate_order=false|nscd/incremental_colours=false|nscd/max_splits=0|nscd/stagnation_exit=false"
+                  LABELS physics regression)
 
 # Restart: interrupted (max_wall_time) then resumed equals one uninterrupted run.
 talus_script_test(restart_equals_uninterrupted restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
@@ -58,7 +60,7 @@ talus_script_test(restart_equals_uninterrupted_options restart.cmake DEFS DECK=$
                   "SETS=nscd/incremental_colours=true|nscd/active_set=true|nscd/alternate_order=true|nscd/check_every=3|nscd/max_splits=2|nscd/max_iterations=60"
                   LABELS regression)
 talus_script_test(determinism_threads_incremental determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
-                  "SETS=nscd/incremental_colours=true|nscd/active_set=true|nscd/alternate_order=true" LABELS physics regression)
+                  "SETS=nscd/incremental_colours=true|nscd/active_set=true|nscd/max_iterations=200" LABELS physics regression)
 
 # Runout grows with H0/L0 (two tiny columns).
 talus_script_test(runout_grows_with_aspect_ratio runout_trend.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml

@@ -4,6 +4,7 @@
 usage: plot_collapse.py collapse.csv collapse.png
 """
 import csv
+import statistics
 import sys
 
 import matplotlib
@@ -24,16 +25,17 @@ def main(src, dst):
         w = 0.8 / len(threads)
         ax = axes[i][0]
         for j, t in enumerate(threads):
-            ys = [next((float(r["ms_per_step"]) for r in rs if r["variant"] == v and int(r["threads"]) == t), 0)
+            ys = [statistics.median([float(r["ms_per_step"]) for r in rs
+                                     if r["variant"] == v and int(r["threads"]) == t] or [0.0])
                   for v in variants]
             ax.bar([x + j * w for x in range(len(variants))], ys, w, label=f"{t} thread(s)")
         ax.set_xticks([x + 0.4 - w / 2 for x in range(len(variants))])
         ax.set_xticklabels(variants, rotation=30, ha="right", fontsize=8)
-        ax.set_ylabel("ms per step")
+        ax.set_ylabel("ms per step (median of repeats)")
         ax.set_title(f"{deck}: time per step in the fast flow")
         ax.legend(fontsize=8)
         ax = axes[i][1]
-        t1 = [r for r in rs if int(r["threads"]) == threads[0]]
+        t1 = list({r["variant"]: r for r in rs if int(r["threads"]) == threads[0]}.values())
         xs = range(len(t1))
         ax.bar(xs, [float(r["it_mean"]) for r in t1], 0.4, label="mean")
         ax.bar([x + 0.4 for x in xs], [float(r["it_p95"]) for r in t1], 0.4, label="95th percentile")

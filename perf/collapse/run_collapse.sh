@@ -10,6 +10,8 @@
 #   FAST_STEPS=1500                      steps after the release before the window (0.15 s)
 #   WINDOW=200                           steps timed per variant
 #   THREADS="1 2"                        thread counts
+#   REPEATS=1                            timed runs per variant and thread count (a row each;
+#                                        a variant listed twice is also timed twice)
 #   VARIANTS=perf/collapse/variants.txt  one line per variant: name and --set arguments
 #   WORK=out/perf/collapse               checkpoints and runs (outside the clone is fine)
 #   BASE_SETS="key=value ..."            solver settings of the sample and the run into the flow
@@ -22,10 +24,11 @@ DECKS="${DECKS:-inputs/dry/column_a1.yaml}"
 FAST_STEPS="${FAST_STEPS:-1500}"
 WINDOW="${WINDOW:-200}"
 THREADS="${THREADS:-1 2}"
+REPEATS="${REPEATS:-1}"
 VARIANTS="${VARIANTS:-perf/collapse/variants.txt}"
 WORK="${WORK:-out/perf/collapse}"
 CSV="${CSV:-perf/results/collapse.csv}"
-BASE_SETS="${BASE_SETS:-nscd/omega=1 nscd/alternate_order=false nscd/check_every=1 nscd/active_set=false nscd/max_splits=0 nscd/stagnation_exit=false nscd/fused_sweep=false}"
+BASE_SETS="${BASE_SETS:-nscd/omega=1 nscd/alternate_order=false nscd/check_every=1 nscd/active_set=false nscd/max_splits=0 nscd/stagnation_exit=false nscd/fused_sweep=false nscd/incremental_colours=false}"
 base_sets=()
 for kv in $BASE_SETS; do base_sets+=(--set "$kv"); done
 export OMP_PROC_BIND="${OMP_PROC_BIND:-spread}" OMP_PLACES="${OMP_PLACES:-threads}"
@@ -57,6 +60,7 @@ for deck in $DECKS; do
     sets=()
     for kv in $vsets; do sets+=(--set "$kv"); done
     for t in $THREADS; do
+     for rep in $(seq 1 "$REPEATS"); do
       run="$WORK/$name/$vname-t$t"
       rm -rf "$run"; cp -r "$base" "$run"
       set +e
@@ -69,9 +73,11 @@ for deck in $DECKS; do
       hdr=""; [ $first -eq 1 ] && hdr="--header"
       "$PY" perf/collapse/collapse_row.py $hdr "$run" "$name" "$vname" "$t" "$vsets" >> "$CSV.tmp"
       first=0
+     done
     done
   done < "$VARIANTS"
 done
 mv "$CSV.tmp" "$CSV"
 column -s, -t "$CSV" | cut -c1-200
 "$PY" perf/collapse/plot_collapse.py "$CSV" "${CSV%.csv}.png"
+"$PY" perf/collapse/collapse_table.py "$CSV"

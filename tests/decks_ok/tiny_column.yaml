@@ -1,7 +1,8 @@
-# A tiny dry column (about 60 grains) for determinism and restart tests.
+# A tiny dry column (about 60 grains) for determinism and restart tests. Seed 5: at 4 grain
+# lengths wide some seeds jam (runout ~0 with either solver: seeds 2 and 3 of 1-6); this one flows.
 talus:
   run:
-    seed: 3
+    seed: 5
     series_every: 20
     snapshot_every: 0.0
     progress_every: 0.0

@@ -39,13 +39,17 @@ inline HostBodies read(const Engine& e) {
   return h;
 }
 
-// TALUS_NSCD_VARIANT selects a solver option bundle, so the same physics tests run with
-// each option of the coloured Gauss-Seidel (tests/grains/CMakeLists.txt).
+// TALUS_NSCD_VARIANT selects a solver option bundle on top of the defaults, so the same
+// physics tests run with each option of the coloured Gauss-Seidel (tests/grains/CMakeLists.txt).
 inline void apply_variant(EngineSettings& s) {
   const char* v = std::getenv("TALUS_NSCD_VARIANT");
   const std::string name = v ? v : "";
   if (name.empty() || name == "baseline") return;
-  if (name == "overrelaxed") {
+  if (name == "legacy") {  // the solver before the options: every iteration checked, one launch per colour
+    s.alternate_order = s.fused_sweep = s.incremental_colours = s.stagnation_exit = false;
+    s.check_every = 1;
+    s.max_splits = 0;
+  } else if (name == "overrelaxed") {
     s.omega = 1.4;
     s.alternate_order = true;
   } else if (name == "active_set") {

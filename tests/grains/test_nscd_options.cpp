@@ -156,6 +156,7 @@ TEST(FusedSweep, EqualsThePerColourSweepBitForBit) {
     s.alternate_order = omega != 1.0;
     s.check_every = 3;
     Engine a = settled_pile(s), b = settled_pile(s);
+    a.settings.fused_sweep = false;
     b.settings.fused_sweep = true;
     for (int i = 0; i < 5; ++i) {
       kick(a);

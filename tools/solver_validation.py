@@ -1,0 +1,35 @@
+#!/usr/bin/env python3
+"""Table of tools/solver_validation.sh: per aspect ratio and solver, the mean and the
+seed-to-seed standard deviation of runout, Hf/H0 and t_r/tau; the difference of the means
+against the legacy spread.  usage: solver_validation.py OUT_DIR"""
+import json
+import statistics
+import sys
+
+KEYS = [("collapse.runout", "(Lf-L0)/L0"), ("collapse.Hf_over_H0", "Hf/H0"), ("collapse.t_r_over_tau", "t_r/tau")]
+
+
+def main(out):
+    print("| a | quantity | legacy (3 seeds) | default (3 seeds) | difference of means / legacy std |")
+    print("|---|---|---|---|---|")
+    for a in (1, 4):
+        runs = {}
+        for solver in ("legacy", "default"):
+            runs[solver] = [json.load(open(f"{out}/a{a}_s{s}_{solver}/summary.json")) for s in (1, 2, 3)]
+        for key, label in KEYS:
+            cells = []
+            stats = {}
+            for solver in ("legacy", "default"):
+                xs = [r[key] for r in runs[solver]]
+                stats[solver] = (statistics.mean(xs), statistics.stdev(xs))
+                cells.append(f"{stats[solver][0]:.3f} +/- {stats[solver][1]:.3f} ({', '.join(f'{x:.3f}' for x in xs)})")
+            ratio = abs(stats["default"][0] - stats["legacy"][0]) / max(stats["legacy"][1], 1e-12)
+            print(f"| {a} | {label} | {cells[0]} | {cells[1]} | {ratio:.2f} |")
+        w = {s: sum(r["wall_seconds"] for r in runs[s]) for s in runs}
+        it = {s: statistics.mean(r["nscd.mean_iterations"] for r in runs[s]) for s in runs}
+        print(f"| {a} | wall (s, 3 runs) / iterations per sub-step | {w['legacy']:.0f} / {it['legacy']:.1f} | "
+              f"{w['default']:.0f} / {it['default']:.1f} | {w['legacy'] / w['default']:.2f}x faster |")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])

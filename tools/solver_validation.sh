@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The physics does not move with the solver: reduced-scale columns (a = 1 and 4, seeds
+# 1-3) with the legacy and the default NSCD settings, two runs at a time on one thread
+# each. Prints the table of docs/validation.md (tools/solver_validation.py).
+# usage: bash tools/solver_validation.sh [build dir] [out dir]
+#   SOLVERS="legacy default"  which runs to (re)make; JOBS=2 runs at a time
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD="${1:-build}"
+OUT="${2:-out/solver_validation}"
+LEGACY="nscd/alternate_order=false nscd/check_every=1 nscd/fused_sweep=false nscd/incremental_colours=false nscd/max_splits=0 nscd/stagnation_exit=false"
+if [ "$(id -u)" -eq 0 ]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
+export OMP_PROC_BIND=false
+mkdir -p "$OUT"
+jobs=()
+for a in 1 4; do
+  for seed in 1 2 3; do
+    for solver in ${SOLVERS:-legacy default}; do
+      sets=(--set run/seed=$seed --set run/snapshot_every=0 --set column/sample_dir="$OUT/samples")
+      if [ $solver = legacy ]; then for kv in $LEGACY; do sets+=(--set "$kv"); done; fi
+      jobs+=("$BUILD/talus run inputs/dry_small/column_a$a.yaml --out $OUT/a${a}_s${seed}_$solver --quiet --kokkos-threads=1 ${sets[*]}")
+    done
+  done
+done
+printf '%s\n' "${jobs[@]}" | xargs -P "${JOBS:-2}" -I{} sh -c '{} > /dev/null || echo "failed: {}" >&2'
+PY=/usr/bin/python3; [ -x "$PY" ] || PY=python3
+"$PY" tools/solver_validation.py "$OUT"
