@@ -3,6 +3,7 @@
 seed-to-seed standard deviation of runout, Hf/H0 and t_r/tau; the difference of the means
 against the legacy spread.  usage: solver_validation.py OUT_DIR"""
 import json
+import os
 import statistics
 import sys
 
@@ -10,12 +11,17 @@ KEYS = [("collapse.runout", "(Lf-L0)/L0"), ("collapse.Hf_over_H0", "Hf/H0"), ("c
 
 
 def main(out):
-    print("| a | quantity | legacy (3 seeds) | default (3 seeds) | difference of means / legacy std |")
+    print("| a | quantity | legacy (seeds 1-3) | default (seeds 1-3) | difference of means / legacy std |")
     print("|---|---|---|---|---|")
     for a in (1, 4):
         runs = {}
         for solver in ("legacy", "default"):
-            runs[solver] = [json.load(open(f"{out}/a{a}_s{s}_{solver}/summary.json")) for s in (1, 2, 3)]
+            runs[solver] = [json.load(open(f"{out}/a{a}_s{s}_{solver}/summary.json")) for s in (1, 2, 3)
+                            if os.path.exists(f"{out}/a{a}_s{s}_{solver}/summary.json")]
+            runs[solver] = [r for r in runs[solver] if "collapse.runout" in r]  # finished runs only
+        if min(len(r) for r in runs.values()) < 2:
+            print(f"| {a} | (fewer than 2 seeds finished) | | | |")
+            continue
         for key, label in KEYS:
             cells = []
             stats = {}
