@@ -57,7 +57,7 @@ inline void apply_variant(EngineSettings& s) {
   } else if (name == "checked") {
     s.check_every = 5;
     s.stagnation_exit = true;
-    s.max_splits = 2;
+    s.max_splits = 1;
   } else if (name == "fused") {
     s.omega = 1.4;
     s.alternate_order = true;
@@ -68,7 +68,6 @@ inline void apply_variant(EngineSettings& s) {
     s.alternate_order = true;
     s.active_set = true;
     s.check_every = 5;
-    s.max_splits = 2;
   } else {
     throw std::invalid_argument("unknown TALUS_NSCD_VARIANT " + name);
   }
@@ -83,6 +82,9 @@ inline EngineSettings settings(double gx, double gy, double mu_grain, double mu_
   s.tol = 1e-12;
   s.max_iterations = 10000;
   s.substep_fraction = 1.0;
+  // Tolerances near round-off are not always reached: accept at the cap rather than
+  // splitting (a split of every step would multiply the cost by up to 7).
+  s.max_splits = 0;
   apply_variant(s);
   return s;
 }
