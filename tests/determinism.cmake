@@ -1,13 +1,7 @@
 # Runs DECK with 1 and 2 threads (SETS: "key=value|key=value" overrides, optional); the
 # final states must be identical bit for bit.
 include(${CMAKE_CURRENT_LIST_DIR}/summary.cmake)
-set(sets "")
-if(SETS)
-  string(REPLACE "|" ";" kvs "${SETS}")
-  foreach(kv ${kvs})
-    list(APPEND sets --set ${kv})
-  endforeach()
-endif()
+set_args("${SETS}" sets)
 foreach(t 1 2)
   talus_run("run with ${t} threads" run ${DECK} --out ${OUT}_t${t} --quiet --kokkos-threads=${t} ${sets})
   summary_value(${OUT}_t${t} state_hash hash_${t})

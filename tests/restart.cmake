@@ -1,12 +1,7 @@
 # An interrupted run resumed from its checkpoint ends exactly as an uninterrupted one
 # (SETS: optional "key=value|key=value" overrides for every run).
-set(sets "")
-if(SETS)
-  string(REPLACE "|" ";" kvs "${SETS}")
-  foreach(kv ${kvs})
-    list(APPEND sets --set ${kv})
-  endforeach()
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/summary.cmake)
+set_args("${SETS}" sets)
 execute_process(COMMAND ${TALUS} run ${DECK} --out ${OUT}_full --quiet ${sets} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "uninterrupted run failed (${rc}): ${o}${e}")
