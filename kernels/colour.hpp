@@ -11,6 +11,7 @@
 
 #include <algorithm>
 
+#include "kernels/search.hpp"
 #include "kernels/types.hpp"
 
 namespace talus {
@@ -85,7 +86,6 @@ struct Colouring {
       return;
     }
     const int n = c.n;
-    int total = build_graph(b, c, inc);
     if (int(next.extent(0)) < n) {
       next = int_v("Colouring::next", c.capacity);
       priority = Kokkos::View<unsigned long long*, device_t>("Colouring::priority", c.capacity);
@@ -93,7 +93,6 @@ struct Colouring {
     auto col = c.colour, nx = next;
     auto pr = priority;
     auto key = c.key;
-    auto as = adj_start, ad = adj;
     auto ok = prev_key_;
     auto oc = prev_colour_;
     const int on = keep ? prev_n_ : 0;
@@ -103,16 +102,13 @@ struct Colouring {
       h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
       h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
       pr(k) = h ^ (h >> 31);
-      int lo = 0, hi = on;  // the previous keys are sorted
-      while (lo < hi) {
-        const int mid = (lo + hi) / 2;
-        if (ok(mid) < key(k)) lo = mid + 1;
-        else hi = mid;
-      }
+      const int lo = lower_bound(ok, on, key(k));  // the previous keys are sorted
       col(k) = (lo < on && ok(lo) == key(k)) ? oc(lo) : -1;
       if (col(k) < 0) ++fresh;
     }, left);
-    (void)total;
+    // Only the contacts still to colour read their neighbours: the graph is built for them.
+    build_graph(b, c, inc);
+    auto as = adj_start, ad = adj;
     if (left < n) {  // kept colours count even when nothing new is coloured
       int top = 0;
       Kokkos::parallel_reduce("Colouring::kept", range_t(0, n),
@@ -181,16 +177,22 @@ struct Colouring {
     prev_n_ = c.n;
   }
 
-  // Conflict graph in compressed rows: the other contacts of each contact's movable bodies.
+  // Conflict graph in compressed rows: the other contacts of each uncoloured contact's
+  // movable bodies (a kept colour needs no neighbours).
   int build_graph(const Bodies& b, const Contacts& c, const Incidence& inc) {
     if (int(adj_start.extent(0)) < c.n + 1) adj_start = int_v("Colouring::adj_start", c.capacity + 1);
     auto as = adj_start;
     auto cb = c.body;
     auto flags = b.flags;
     auto st = inc.start, li = inc.list;
+    auto col = c.colour;
     auto movable = KOKKOS_LAMBDA(int body) { return body >= 0 && !(flags(body) & kFixed); };
     Kokkos::parallel_for("Colouring::degree", range_t(0, c.n), KOKKOS_LAMBDA(int k) {
       int deg = 0;
+      if (col(k) >= 0) {
+        as(k + 1) = 0;
+        return;
+      }
       for (int side = 0; side < 2; ++side) {
         int bd = cb(k, side);
         if (movable(bd)) deg += st(bd + 1) - st(bd) - 1;
@@ -209,6 +211,7 @@ struct Colouring {
     if (int(adj.extent(0)) < total) adj = int_v("Colouring::adj", total + total / 2 + 16);
     auto ad = adj;
     Kokkos::parallel_for("Colouring::fill", range_t(0, n), KOKKOS_LAMBDA(int k) {
+      if (col(k) >= 0) return;
       int w = as(k);
       for (int side = 0; side < 2; ++side) {
         int bd = cb(k, side);

@@ -58,16 +58,44 @@ struct Detector {
   void bin(const Disks& d, double h);
 };
 
+// Disk-disk narrow phase: row disk i against disk j. The full detection and the neighbour
+// list both call it, so their contacts agree bit for bit.
+template <class Visit>
+KOKKOS_INLINE_FUNCTION void disk_pair(int i, int j, const Disks& d, double alert, Visit&& visit) {
+  const double xi = d.x(i, 0), yi = d.x(i, 1), ri = d.radius(i);
+  double dx = d.x(j, 0) - xi, dy = d.x(j, 1) - yi;
+  double dist = Kokkos::Experimental::sqrt(dx * dx + dy * dy);
+  double gap = dist - ri - d.radius(j);
+  if (gap >= alert || dist <= 0) return;
+  double nx = dx / dist, ny = dy / dist, a = ri + 0.5 * gap;
+  visit(j, gap, nx, ny, xi + a * nx, yi + a * ny);
+}
+
+// Disk-segment narrow phase: disk i against segment k (partner column d.n + k).
+template <class Visit>
+KOKKOS_INLINE_FUNCTION void disk_segment(int i, int k, const Disks& d, const Segments& s, double alert,
+                                         Visit&& visit) {
+  if (!s.active(k)) return;
+  const double xi = d.x(i, 0), yi = d.x(i, 1);
+  double px, py;
+  closest_on_segment(s.ends(k, 0), s.ends(k, 1), s.ends(k, 2), s.ends(k, 3), xi, yi, px, py);
+  double dx = xi - px, dy = yi - py;
+  double dist = Kokkos::Experimental::sqrt(dx * dx + dy * dy);
+  double gap = dist - d.radius(i);
+  if (gap >= alert || dist <= 0) return;
+  double nx = dx / dist, ny = dy / dist;
+  visit(d.n + k, gap, nx, ny, px + 0.5 * gap * nx, py + 0.5 * gap * ny);
+}
+
 // Narrow phase for one disk: visit(col, gap, nx, ny, px, py) for every partner of i.
 template <class Visit>
 KOKKOS_INLINE_FUNCTION void visit_partners(int i, const BinOp2D& op, const int_v& perm,
                                            const int_v& bin_offsets, const int_v& bin_count,
                                            const Disks& d, const Segments& s, const int_v& flags,
                                            double alert, Visit&& visit) {
-  const double xi = d.x(i, 0), yi = d.x(i, 1), ri = d.radius(i);
   const int bi = d.body(i);
   const bool fixed_i = flags(bi) & kFixed;
-  const int cx = op.cell_x(xi), cy = op.cell_y(yi);
+  const int cx = op.cell_x(d.x(i, 0)), cy = op.cell_y(d.x(i, 1));
   for (int gx = cx - 1; gx <= cx + 1; ++gx) {
     if (gx < 0 || gx >= op.nx) continue;
     for (int gy = cy - 1; gy <= cy + 1; ++gy) {
@@ -78,27 +106,68 @@ KOKKOS_INLINE_FUNCTION void visit_partners(int i, const BinOp2D& op, const int_v
         if (j <= i) continue;
         const int bj = d.body(j);
         if (bj == bi || (fixed_i && (flags(bj) & kFixed))) continue;
-        double dx = d.x(j, 0) - xi, dy = d.x(j, 1) - yi;
-        double dist = Kokkos::Experimental::sqrt(dx * dx + dy * dy);
-        double gap = dist - ri - d.radius(j);
-        if (gap >= alert || dist <= 0) continue;
-        double nx = dx / dist, ny = dy / dist, a = ri + 0.5 * gap;
-        visit(j, gap, nx, ny, xi + a * nx, yi + a * ny);
+        disk_pair(i, j, d, alert, visit);
       }
     }
   }
   if (fixed_i) return;
-  for (int k = 0; k < s.n; ++k) {
-    if (!s.active(k)) continue;
-    double px, py;
-    closest_on_segment(s.ends(k, 0), s.ends(k, 1), s.ends(k, 2), s.ends(k, 3), xi, yi, px, py);
-    double dx = xi - px, dy = yi - py;
-    double dist = Kokkos::Experimental::sqrt(dx * dx + dy * dy);
-    double gap = dist - ri;
-    if (gap >= alert || dist <= 0) continue;
-    double nx = dx / dist, ny = dy / dist;
-    visit(d.n + k, gap, nx, ny, px + 0.5 * gap * nx, py + 0.5 * gap * ny);
+  for (int k = 0; k < s.n; ++k) disk_segment(i, k, d, s, alert, visit);
+}
+
+// Writes one detected contact into slot `slot` of the list (disk i is side a of a
+// disk-disk contact, side b of a disk-segment one).
+struct ContactWriter {
+  Contacts c;
+  vec3_v q;
+  int_v body, dmat, smat;
+  real_v mu_table;
+  int nd = 0, nmat = 1;
+  long long stride = 1;
+  ContactWriter(const Bodies& b, const Disks& d, const Segments& s, const Materials& m, const Contacts& cc)
+      : c(cc), q(b.q), body(d.body), dmat(d.material), smat(s.material), mu_table(m.mu), nd(d.n),
+        nmat(m.n), stride(d.n + s.n) {}
+  KOKKOS_INLINE_FUNCTION void operator()(int slot, int i, int col, double g, double nx, double ny,
+                                         double px, double py) const {
+    const int bi = body(i);
+    c.key(slot) = i * stride + col;
+    c.gap(slot) = g;
+    c.normal(slot, 0) = nx;
+    c.normal(slot, 1) = ny;
+    if (col < nd) {
+      const int bj = body(col);
+      c.body(slot, 0) = bi;
+      c.body(slot, 1) = bj;
+      c.arm_a(slot, 0) = px - q(bi, 0);
+      c.arm_a(slot, 1) = py - q(bi, 1);
+      c.arm_b(slot, 0) = px - q(bj, 0);
+      c.arm_b(slot, 1) = py - q(bj, 1);
+      c.mu(slot) = mu_table(dmat(i) * nmat + dmat(col));
+    } else {  // the segment is side a (fixed)
+      c.body(slot, 0) = -1;
+      c.body(slot, 1) = bi;
+      c.arm_a(slot, 0) = c.arm_a(slot, 1) = 0.0;
+      c.arm_b(slot, 0) = px - q(bi, 0);
+      c.arm_b(slot, 1) = py - q(bi, 1);
+      c.mu(slot) = mu_table(dmat(i) * nmat + smat(col - nd));
+    }
   }
+};
+
+// Grows the contact arrays to hold `total` contacts (with slack: the count changes every step).
+inline void reserve_contacts(Contacts& c, int total) {
+  if (total <= c.capacity) return;
+  int cap = total + total / 2 + 16;
+  c.capacity = cap;
+  c.key = key_v("Contacts::key", cap);
+  c.body = int2_v("Contacts::body", cap);
+  c.normal = vec2_v("Contacts::normal", cap);
+  c.arm_a = vec2_v("Contacts::arm_a", cap);
+  c.arm_b = vec2_v("Contacts::arm_b", cap);
+  c.gap = real_v("Contacts::gap", cap);
+  c.mu = real_v("Contacts::mu", cap);
+  c.delassus = mat2_v("Contacts::delassus", cap);
+  c.impulse = vec2_v("Contacts::impulse", cap);
+  c.colour = int_v("Contacts::colour", cap);
 }
 
 inline void Detector::bin(const Disks& d, double h) {
@@ -174,59 +243,18 @@ inline void Detector::run(const Bodies& b, const Disks& d, const Segments& s, co
         if (final && i == d.n - 1) rs(d.n) = acc;
       },
       total);
-  if (total > c.capacity) {
-    int cap = total + total / 2 + 16;
-    c.capacity = cap;
-    c.key = key_v("Contacts::key", cap);
-    c.body = int2_v("Contacts::body", cap);
-    c.normal = vec2_v("Contacts::normal", cap);
-    c.arm_a = vec2_v("Contacts::arm_a", cap);
-    c.arm_b = vec2_v("Contacts::arm_b", cap);
-    c.gap = real_v("Contacts::gap", cap);
-    c.mu = real_v("Contacts::mu", cap);
-    c.delassus = mat2_v("Contacts::delassus", cap);
-    c.impulse = vec2_v("Contacts::impulse", cap);
-    c.colour = int_v("Contacts::colour", cap);
-  }
+  reserve_contacts(c, total);
   c.n = total;
-  const long long stride = d.n + s.n;
+  const ContactWriter write(b, d, s, m, c);
   auto key = c.key;
   auto cb = c.body;
   auto nrm = c.normal, arm_a = c.arm_a, arm_b = c.arm_b;
   auto gap_ = c.gap, mu_ = c.mu;
-  auto q = b.q;
-  auto body = d.body, dmat = d.material, smat = s.material;
-  auto mu_table = m.mu;
-  const int nmat = m.n;
   Kokkos::parallel_for("Detect::fill", range_t(0, d.n), KOKKOS_LAMBDA(int i) {
     int slot = rs(i);
-    const int bi = body(i);
     visit_partners(i, op_, perm_, off_, cnt_, d, s, flags, alert,
                    [&](int col, double g, double nx, double ny, double px, double py) {
-                     key(slot) = i * stride + col;
-                     gap_(slot) = g;
-                     if (col < d.n) {  // disk i is side a, disk col side b
-                       int bj = body(col);
-                       cb(slot, 0) = bi;
-                       cb(slot, 1) = bj;
-                       nrm(slot, 0) = nx;
-                       nrm(slot, 1) = ny;
-                       arm_a(slot, 0) = px - q(bi, 0);
-                       arm_a(slot, 1) = py - q(bi, 1);
-                       arm_b(slot, 0) = px - q(bj, 0);
-                       arm_b(slot, 1) = py - q(bj, 1);
-                       mu_(slot) = mu_table(dmat(i) * nmat + dmat(col));
-                     } else {  // segment is side a (fixed), disk i side b
-                       cb(slot, 0) = -1;
-                       cb(slot, 1) = bi;
-                       nrm(slot, 0) = nx;
-                       nrm(slot, 1) = ny;
-                       arm_a(slot, 0) = arm_a(slot, 1) = 0.0;
-                       arm_b(slot, 0) = px - q(bi, 0);
-                       arm_b(slot, 1) = py - q(bi, 1);
-                       mu_(slot) = mu_table(dmat(i) * nmat + smat(col - d.n));
-                     }
-                     ++slot;
+                     write(slot++, i, col, g, nx, ny, px, py);
                    });
     // Insertion sort of the row by key: the bin order within a cell is not deterministic.
     for (int u = rs(i) + 1; u < rs(i + 1); ++u) {

@@ -134,6 +134,7 @@ void Engine::build(const std::vector<BodySpec>& specs, const std::vector<Segment
   set_friction(settings.mu_grain, settings.mu_wall);
 
   contacts = Contacts();
+  neighbours_.invalidate();
   warm.n = 0;
   refresh_disks(bodies, disks);
 }
@@ -183,13 +184,8 @@ int Engine::warm_start(double dt) {
   const double scale = dt / warm.dt;
   int hits = 0;
   Kokkos::parallel_reduce("Engine::warm_start", range_t(0, contacts.n), KOKKOS_LAMBDA(int k, int& nhit) {
-    int lo = 0, hi = on;
     const long long want = key(k);
-    while (lo < hi) {
-      int mid = (lo + hi) / 2;
-      if (ok(mid) < want) lo = mid + 1;
-      else hi = mid;
-    }
+    const int lo = lower_bound(ok, on, want);
     bool hit = lo < on && ok(lo) == want;
     R(k, 0) = hit ? scale * oR(lo, 0) : 0.0;
     R(k, 1) = hit ? scale * oR(lo, 1) : 0.0;
@@ -231,7 +227,14 @@ void Engine::substep(double dt, int level, StepStats& st) {
   o.fused = settings.fused_sweep;
   o.incremental_colours = settings.incremental_colours;
   Kokkos::Timer clock;
-  detector_.run(bodies, disks, segments, materials, settings.alert * r_min, contacts);
+  if (settings.skin > 0) {
+    const int before = neighbours_.rebuilds;
+    neighbours_.run(bodies, disks, segments, materials, settings.alert * r_min, settings.skin * r_min, contacts);
+    timers.detections += neighbours_.rebuilds - before;
+  } else {
+    detector_.run(bodies, disks, segments, materials, settings.alert * r_min, contacts);
+    ++timers.detections;
+  }
   st.max_overlap = std::max(st.max_overlap, measured_overlap());
   // The same contact keys as the last solve (sorted rows): the incidence lists and the
   // colours depend on nothing else, so the solver keeps them.

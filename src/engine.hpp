@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "kernels/detect.hpp"
+#include "kernels/neighbours.hpp"
 #include "kernels/nscd.hpp"
 #include "kernels/types.hpp"
 
@@ -44,6 +44,7 @@ struct EngineSettings {
   int max_splits = 2;             // an unconverged step is redone as two of dt/2, tol/2
   bool warm_start = true;
   double alert = 0.5;            // fraction of the smallest radius
+  double skin = 0.5;             // neighbour-list skin, same unit (0: full detection each sub-step)
   double substep_fraction = 0.125;
   int max_substeps = 64;
   double mu_grain = 0.9, mu_wall = 0.3;
@@ -83,6 +84,7 @@ class Engine {
     double detect = 0, solve = 0, integrate = 0;
     double sweep = 0;            // the NSCD iterations alone
     double contact_updates = 0;  // local solves done, over every sub-step
+    int detections = 0;          // full detections (neighbour-list rebuilds or every sub-step)
   } timers;  // if set, the next solved contact problem goes there (FCLIB)
 
   // Impulses of the last solve, by contact key (part of the checkpoint).
@@ -98,6 +100,7 @@ class Engine {
   double measured_overlap() const;
   int warm_start(double dt);
   Detector detector_;
+  NeighbourList neighbours_;
   Nscd nscd_;
   vec3_v v_start_;  // velocities at the start of a sub-step, for a split
 };

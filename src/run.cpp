@@ -41,6 +41,7 @@ void summarise_engine(Simulation& sim) {
   s.set("nscd.max_overlap", sim.max_overlap);
   const auto& tm = sim.engine.timers;
   s.set("nscd.detect_seconds", tm.detect);
+  s.set("nscd.detections", double(tm.detections));
   s.set("nscd.solve_seconds", tm.solve);
   s.set("nscd.sweep_seconds", tm.sweep);
   s.set("nscd.contact_updates", tm.contact_updates);

@@ -68,6 +68,10 @@ void register_grain_schema(Schema& s) {
             0, 20);
   s.flag("nscd/warm_start", true, "start each step from the previous impulses (matched by contact key)");
   s.num("nscd/alert", 0.5, "alert distance as a fraction of the smallest disk radius", 0.0, 10.0);
+  s.num("nscd/skin", 0.5,
+        "neighbour-list skin, fraction of the smallest radius: candidate pairs are found again only once "
+        "a disk moved half of it (0: full detection every sub-step; the contacts are the same either way)",
+        0.0, 10.0);
   s.num("nscd/substep_fraction", 0.125,
         "sub-step when the fastest grain would move more than this fraction of the smallest radius",
         1e-3, 1.0);

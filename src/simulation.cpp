@@ -50,6 +50,7 @@ EngineSettings engine_settings(const Deck& deck) {
   s.max_splits = deck.integer("nscd/max_splits");
   s.warm_start = deck.flag("nscd/warm_start");
   s.alert = deck.num("nscd/alert");
+  s.skin = deck.num("nscd/skin");
   s.substep_fraction = deck.num("nscd/substep_fraction");
   s.max_substeps = deck.integer("nscd/max_substeps");
   s.mu_grain = deck.num("physics/friction_grain");

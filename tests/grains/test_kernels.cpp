@@ -6,10 +6,20 @@
 
 #include "helpers.hpp"
 #include "kernels/detect.hpp"
+#include "kernels/neighbours.hpp"
 #include "kernels/nscd.hpp"
 
 namespace talus {
 namespace {
+
+// Uniform numbers in [0, 1) from a fixed seed (an LCG: the same on every platform).
+struct Lcg {
+  unsigned long long s;
+  double operator()() {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    return double(s >> 11) * 0x1.0p-53;
+  }
+};
 
 TEST(LocalSolve, SeparatingStickingSliding) {
   double rn, rt;
@@ -27,11 +37,8 @@ TEST(LocalSolve, SeparatingStickingSliding) {
 
 TEST(LocalSolve, CoupledDelassusSatisfiesTheLaw) {
   // Random symmetric positive definite W and free velocities: check the law holds.
-  unsigned long long s = 99;
-  auto rnd = [&]() {
-    s = s * 6364136223846793005ull + 1442695040888963407ull;
-    return double(s >> 11) * 0x1.0p-53 - 0.5;
-  };
+  Lcg uniform{99};
+  auto rnd = [&]() { return uniform() - 0.5; };
   for (int trial = 0; trial < 2000; ++trial) {
     double a = 1 + rnd(), b = 0.3 * rnd(), c = 1 + rnd();
     double wnn = a * a + b * b, wnt = b * (a + c), wtt = c * c + b * b;
@@ -49,14 +56,16 @@ TEST(LocalSolve, CoupledDelassusSatisfiesTheLaw) {
   }
 }
 
-TEST(Detect, MatchesBruteForceAndIsSorted) {
-  unsigned long long s = 7;
-  auto rnd = [&]() {
-    s = s * 6364136223846793005ull + 1442695040888963407ull;
-    return double(s >> 11) * 0x1.0p-53;
-  };
+// 400 lines of 1-3 disks scattered over a 0.2 m square, overlapping at random.
+std::vector<BodySpec> scattered_lines(Lcg& rnd) {
   std::vector<BodySpec> b;
   for (int i = 0; i < 400; ++i) b.push_back(test::line(rnd() * 0.2, rnd() * 0.2, 1 + i % 3, 0.004 + 0.002 * rnd(), 6.3 * rnd()));
+  return b;
+}
+
+TEST(Detect, MatchesBruteForceAndIsSorted) {
+  Lcg rnd{7};
+  std::vector<BodySpec> b = scattered_lines(rnd);
   Engine e(test::settings(0, -9.81, 0.9, 0.3));
   std::vector<SegmentSpec> walls{{0, 0, 0.2, 0, 1, false}, {0, 0, 0, 0.2, 1, false}};
   e.build(b, walls);
@@ -88,6 +97,57 @@ TEST(Detect, MatchesBruteForceAndIsSorted) {
   }
   ASSERT_EQ(c.n, int(expect.size()));
   for (int k = 0; k < c.n; ++k) EXPECT_EQ(key(k), expect[k]) << k;
+}
+
+// The neighbour list must give the full detection's contacts, bit for bit and in the same
+// order, while the bodies drift, turn, jump and a gate opens and closes.
+TEST(NeighbourList, SameContactsAsTheFullDetectionWhileBodiesMove) {
+  Lcg rnd{11};
+  std::vector<BodySpec> b = scattered_lines(rnd);
+  Engine e(test::settings(0, -9.81, 0.9, 0.3));
+  e.build(b, {{0, 0, 0.2, 0, 1, false}, {0, 0, 0, 0.2, 1, false}, {0.1, 0, 0.1, 0.2, 1, true}});
+  // Even bodies move right, odd ones left: their streams cross everywhere.
+  const double alert = 0.001, skin = 0.002;
+  Detector det;
+  NeighbourList list;
+  Contacts full, fast;
+  auto q = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.bodies.q);
+  const int calls = 300;
+  for (int call = 0; call < calls; ++call) {
+    // Two streams that meet head on (pairs at the meeting line approach at twice the
+    // speed of each disk, the worst case of the skin criterion), small turns, a jump of
+    // every body now and then, a gate switched off and on.
+    const double step = 0.05 * skin, jump = call % 97 == 50 ? 5 * skin : 0.0;
+    for (int k = 0; k < e.bodies.n; ++k) {
+      q(k, 0) += (k % 2 == 0 ? step : -step) + jump * (rnd() - 0.5);
+      q(k, 1) += jump * (rnd() - 0.5);
+      q(k, 2) += 0.02 * (rnd() - 0.5) * step / 0.005;
+    }
+    Kokkos::deep_copy(e.bodies.q, q);
+    refresh_disks(e.bodies, e.disks);
+    if (call % 60 == 30) e.set_segment_active(2, (call / 60) % 2 == 1);
+    det.run(e.bodies, e.disks, e.segments, e.materials, alert, full);
+    list.run(e.bodies, e.disks, e.segments, e.materials, alert, skin, fast);
+    ASSERT_EQ(fast.n, full.n) << "call " << call;
+    auto same = [&](auto a, auto b, int width, const char* what) {
+      auto ha = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a);
+      auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b);
+      for (int k = 0; k < full.n; ++k)
+        for (int w = 0; w < width; ++w)
+          ASSERT_EQ(ha.data()[k * width + w], hb.data()[k * width + w]) << what << " call " << call << " contact " << k;
+    };
+    same(full.key, fast.key, 1, "key");
+    same(full.gap, fast.gap, 1, "gap");
+    same(full.mu, fast.mu, 1, "mu");
+    same(full.body, fast.body, 2, "body");
+    same(full.normal, fast.normal, 2, "normal");
+    same(full.arm_a, fast.arm_a, 2, "arm_a");
+    same(full.arm_b, fast.arm_b, 2, "arm_b");
+  }
+  EXPECT_GT(full.n, 300);
+  // The list is reused: at most one full detection in three calls.
+  EXPECT_LT(list.rebuilds, calls / 3);
+  EXPECT_GT(list.rebuilds, 3);
 }
 
 TEST(Colour, NoTwoContactsOfOneColourShareAMovableBody) {
