@@ -78,6 +78,7 @@ int run_deck(const Deck& deck, const RunOptions& opt) {
       rc = kind == "bodies" ? run_bodies(sim, opt.restart) : run_column(sim, opt.restart);
     } catch (const BlowUp& e) {
       out.log(std::string("error: ") + e.what());
+      if (rank == 0) std::cerr << "talus: error: " << e.what() << "\n";  // also when --quiet
       summarise_engine(sim);
       out.summary().set("status", "blow-up");
       out.flush();

@@ -19,6 +19,12 @@ void register_run_schema(Schema& s) {
   s.flag("run/plot", false, "run talus plot on the output folder at the end");
   s.integer("run/max_steps", 0, "stop with a checkpoint after this many steps of this invocation, 0 for no limit",
             0, 2147483647);
+  s.num("run/max_grain_speed", 100.0,
+        "a grain faster than this stops the run as a blow-up, exit 1 (m/s; 0: no limit; 10x the free-fall "
+        "speed of the paper's tallest column)", 0.0, 1e12);
+  s.num("run/max_overlap", 0.5,
+        "an interpenetration deeper than this fraction of the smallest disk diameter, measured from the "
+        "positions, stops the run as a blow-up, exit 1 (0: no limit)", 0.0, 1e6);
   s.num("run/max_wall_time", 0.0, "stop with a checkpoint after this many wall seconds, 0 for no limit",
         0.0, 1e9);
 }

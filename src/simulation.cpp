@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include "io/h5.hpp"
@@ -108,25 +109,66 @@ void Simulation::write_series_row() {
   out.series().row(r);
 }
 
-void Simulation::check_finite() {
-  auto v = engine.bodies.v;
-  int bad = 0;
-  Kokkos::parallel_reduce(
-      "Simulation::check_finite", range_t(0, engine.bodies.n),
-      KOKKOS_LAMBDA(int k, int& b) {
-        for (int c = 0; c < 3; ++c)
-          if (!(Kokkos::Experimental::fabs(v(k, c)) < 1e6)) b += 1;
-      },
-      bad);
-  if (bad > 0 || !(last.nscd.penetration < 10 * engine.r_min)) {
-    std::ostringstream os;
-    os << "numerical blow-up at t = " << time << " s (step " << step << ", stage " << stage_name << "): ";
-    if (bad) os << bad << " bodies with non-finite or huge velocity";
-    else os << "penetration " << last.nscd.penetration << " m exceeds 10 disk radii";
-    os << "; the last good checkpoint (if any) is " << out.path("checkpoint.h5")
-       << "; try a smaller nscd/dt or a tighter nscd/tol";
-    throw BlowUp(os.str());
+// The grain with the largest value of score(k) (the lowest index among equals, so the
+// message does not depend on the thread count), and that value.
+template <class Score>
+static std::pair<int, double> worst(int n, Score score) {
+  double top = 0;
+  Kokkos::parallel_reduce("Simulation::worst", range_t(0, n),
+                          KOKKOS_LAMBDA(int k, double& m) { m = Kokkos::Experimental::fmax(m, score(k)); },
+                          Kokkos::Max<double>(top));
+  int at = n;
+  Kokkos::parallel_reduce("Simulation::worst_index", range_t(0, n),
+                          KOKKOS_LAMBDA(int k, int& i) { if (score(k) == top && k < i) i = k; },
+                          Kokkos::Min<int>(at));
+  return {at, top};
+}
+
+// Called after every step, before anything is written: a non-finite state, a grain faster
+// than run/max_grain_speed or an overlap beyond run/max_overlap stops the run there.
+void Simulation::check_state() {
+  auto v = engine.bodies.v, q = engine.bodies.q;
+  const double inf = std::numeric_limits<double>::infinity();
+  // Speed of the centre; a body with any non-finite or absurd coordinate ranks first.
+  auto speed = KOKKOS_LAMBDA(int k) {
+    for (int c = 0; c < 3; ++c)
+      if (!(Kokkos::Experimental::fabs(v(k, c)) < 1e12) || !(Kokkos::Experimental::fabs(q(k, c)) < 1e12)) return inf;
+    return Kokkos::Experimental::sqrt(v(k, 0) * v(k, 0) + v(k, 1) * v(k, 1));
+  };
+  const auto [grain, top] = worst(engine.bodies.n, speed);
+  const double vmax = deck.num("run/max_grain_speed"), omax = deck.num("run/max_overlap") * 2 * engine.r_min;
+  std::ostringstream os;
+  os.precision(6);
+  auto where = [&](int b) {
+    auto qb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(q, b, Kokkos::ALL));
+    auto vb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(v, b, Kokkos::ALL));
+    os << "grain " << b << " at (" << qb(0) << ", " << qb(1) << ") m, velocity (" << vb(0) << ", " << vb(1) << ") m/s";
+  };
+  if (top == inf) {
+    os << "non-finite or huge position or velocity of ";
+    where(grain);
+  } else if (vmax > 0 && top > vmax) {
+    os << "speed " << top << " m/s above run/max_grain_speed = " << vmax << " m/s: ";
+    where(grain);
+  } else if (omax > 0 && last.max_overlap > omax) {
+    os << "interpenetration " << last.max_overlap << " m (" << last.max_overlap / (2 * engine.r_min)
+       << " of the smallest disk diameter) above run/max_overlap";
+    auto gap = engine.contacts.gap;
+    const auto [c, o] = worst(engine.contacts.n, KOKKOS_LAMBDA(int k) { return -gap(k); });
+    if (c < engine.contacts.n && o > 0) {
+      auto cb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(engine.contacts.body, c, Kokkos::ALL));
+      os << "; deepest contact of the last sub-step: " << o << " m, between "
+         << (cb(0) < 0 ? std::string("a wall") : "grain " + std::to_string(cb(0))) << " and ";
+      where(cb(1));
+    }
+  } else {
+    return;
   }
+  std::ostringstream msg;
+  msg << "numerical blow-up at t = " << time << " s (step " << step << ", stage " << stage_name << "): " << os.str()
+      << "; the last good checkpoint (if any) is " << out.path("checkpoint.h5")
+      << "; try a smaller nscd/dt or a tighter nscd/tol";
+  throw BlowUp(msg.str());
 }
 
 void Simulation::progress(double t_end) {
@@ -171,8 +213,8 @@ Simulation::Result Simulation::advance(double t_end, const std::function<bool()>
     max_penetration = std::max(max_penetration, last.nscd.penetration);
     max_contacts = std::max(max_contacts, last.nscd.contacts);
     last_error = last.nscd.error;
+    check_state();
     if (step % every == 0) {
-      check_finite();
       write_series_row();
       if (done && done()) return Result::Condition;
     }
@@ -182,7 +224,6 @@ Simulation::Result Simulation::advance(double t_end, const std::function<bool()>
       next_snapshot_ += snap_every * std::max(1.0, std::floor((time - next_snapshot_) / snap_every) + 1);
     }
     if (checkpoints && ckpt_every > 0 && time >= next_checkpoint_ + ckpt_every) {
-      check_finite();
       checkpoint();
       next_checkpoint_ = time;
     }
@@ -192,7 +233,6 @@ Simulation::Result Simulation::advance(double t_end, const std::function<bool()>
                (max_steps > 0 && steps_run >= max_steps);
     MPI_Allreduce(MPI_IN_PLACE, &stop, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
     if (stop) {
-      check_finite();
       if (checkpoints) {
         checkpoint();
         out.log("interrupted at t = " + std::to_string(time) + " s; checkpoint written to " +

@@ -71,7 +71,7 @@ class Simulation {
 
  private:
   void progress(double t_end);
-  void check_finite();
+  void check_state();  // BlowUp when the last step is not sound
   int snapshot_index_ = 0;
   double next_snapshot_ = 0;
   double next_checkpoint_ = 0;

@@ -274,6 +274,7 @@ bool Simulation::restore() {
   if (!std::filesystem::exists(p)) return false;
   h5::File f(p, false);
   CheckpointIO::load(*this, f);
+  out.log("resumed from " + p + " at t = " + std::to_string(time) + " s, step " + std::to_string(step));
   return true;
 }
 
