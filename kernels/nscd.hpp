@@ -27,6 +27,7 @@ struct NscdOptions {
   bool active_set = false;        // sweep only contacts whose bodies moved
   double active_fraction = 0.1;   // a body moved: change > fraction * tol / dt
   bool stagnation_exit = false;   // stop early when the cap cannot be beaten
+  bool cycle_exit = false;        // stop when the measured change repeats exactly
   bool fused = false;             // full iterations between checks in one launch
   bool incremental_colours = false;  // persisting contacts keep their colours
 };
@@ -35,6 +36,7 @@ struct NscdStats {
   int iterations = 0;
   double error = 0;          // change of the velocity correction times dt (m)
   bool converged = true;
+  bool cycled = false;       // stopped in a cycle (the change repeated exactly)
   int contacts = 0;
   int colours = 0;
   double updates = 0;        // local solves done (fewer than contacts x iterations with an active set)
@@ -42,6 +44,21 @@ struct NscdStats {
   double sweep_seconds = 0;  // the iterations alone (fenced)
   double penetration = 0;    // largest predicted overlap after the step (m)
   bool topology_reused = false;  // incidence and colours kept from the last solve
+};
+
+// Gauss-Seidel with friction can lock into a cycle: the measured change then repeats
+// exactly. A change equal, to 1e-12 relative, to one of the last four is a cycle.
+struct CycleWatch {
+  double recent[4] = {-1, -1, -1, -1};
+  bool repeats(double err) const {
+    for (double r : recent)
+      if (std::fabs(err - r) <= 1e-12 * err) return true;
+    return false;
+  }
+  void push(double err) {
+    for (int i = 3; i > 0; --i) recent[i] = recent[i - 1];
+    recent[0] = err;
+  }
 };
 
 struct Nscd {
@@ -223,6 +240,7 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
   const bool active = gs && opt.active_set;
   const double threshold = opt.active_fraction * opt.tol / dt;
   double omega = opt.omega, last_err = -1;
+  CycleWatch cycle;
   int last_it = 0;
   bool confirm = false;  // the next iteration is a full, measured one (active set)
   st.converged = false;
@@ -276,6 +294,15 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
       continue;
     }
     if (was_confirm) continue;  // a confirming sweep is not part of the rate
+    // A cycle: Gauss-Seidel with friction can lock into a loop (measured in the paper-scale
+    // a = 1 flow: the same change to 10 digits at 100 and 2,000 iterations); no further
+    // iteration helps, so stop now and let the caller split or accept. Not before the
+    // colour order alternates: that breaks some cycles, and halves the change of others.
+    if (opt.cycle_exit && it >= 4 * k + (opt.alternate ? opt.alternate_after : 0) && cycle.repeats(st.error)) {
+      st.cycled = true;
+      break;
+    }
+    cycle.push(st.error);
     if (last_err > 0) {
       st.ratio = std::pow(st.error / last_err, 1.0 / (it - last_it));
       // Over-relaxation that makes the change grow falls back to plain Gauss-Seidel.

@@ -224,6 +224,7 @@ void Engine::substep(double dt, int level, StepStats& st) {
   o.active_set = settings.active_set;
   o.active_fraction = settings.active_fraction;
   o.stagnation_exit = settings.stagnation_exit;
+  o.cycle_exit = settings.cycle_exit;
   o.fused = settings.fused_sweep;
   o.incremental_colours = settings.incremental_colours;
   Kokkos::Timer clock;
@@ -255,6 +256,7 @@ void Engine::substep(double dt, int level, StepStats& st) {
   timers.sweep += st.nscd.sweep_seconds;
   timers.contact_updates += st.nscd.updates;
   st.total_iterations += st.nscd.iterations;
+  st.cycles += st.nscd.cycled;
   if (!export_path.empty()) {
     write_fclib(export_path, *this, dt);
     export_path.clear();

@@ -61,6 +61,9 @@ void register_grain_schema(Schema& s) {
   s.flag("nscd/stagnation_exit", false,
          "stop a solve early when the measured rate of change cannot reach tol within max_iterations "
          "(the step is then split, or accepted and counted)");
+  s.flag("nscd/cycle_exit", true,
+         "stop a solve as soon as its measured change repeats exactly (Gauss-Seidel locked in a cycle, which "
+         "no further iteration breaks; the step is then split, or accepted and counted in nscd.cycles)");
   s.flag("nscd/fused_sweep", false,
          "Gauss-Seidel without active set: run the iterations between two checks in one launch (one team, "
          "a barrier between colours) instead of one launch per colour; same result; only on a machine whose "
@@ -138,6 +141,11 @@ void register_grain_schema(Schema& s) {
   s.num("column/preparation_tol", 0.0, "nscd/tol while the sample is made (0: nscd/tol) (m)", 0.0, 1.0);
   s.num("column/settle_ke", 1e-5, "a settling stage ends when E_k/(M g d) is below this", 1e-14, 1.0);
   s.num("column/settle_max_time", 2.0, "longest time of one settling stage (s)", 1e-3, 1e3);
+  s.num("column/settle_drop", 0.0,
+        "a settling stage also ends once the grains' mean height moved less than this fraction of d over "
+        "settle_window while E_k/(M g d) < 1e-2 (the packing no longer changes; what is left of E_k is the "
+        "solver's jitter); 0: E_k criterion only", 0.0, 1.0);
+  s.num("column/settle_window", 0.1, "time over which settle_drop is measured (s)", 1e-3, 10.0);
   s.num("column/rest_ke", 1e-5, "the collapse ends when E_k/(M g d) is below this (after t > tau)",
         1e-14, 1.0);
   s.num("column/max_time", 10.0, "longest collapse time after release (s)", 1e-3, 1e4);

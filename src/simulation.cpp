@@ -46,6 +46,7 @@ EngineSettings engine_settings(const Deck& deck) {
   s.active_set = deck.flag("nscd/active_set");
   s.active_fraction = deck.num("nscd/active_fraction");
   s.stagnation_exit = deck.flag("nscd/stagnation_exit");
+  s.cycle_exit = deck.flag("nscd/cycle_exit");
   s.fused_sweep = deck.flag("nscd/fused_sweep");
   s.incremental_colours = deck.flag("nscd/incremental_colours");
   s.max_splits = deck.integer("nscd/max_splits");
@@ -208,6 +209,7 @@ Simulation::Result Simulation::advance(double t_end, const std::function<bool()>
     max_iterations_seen = std::max(max_iterations_seen, last.nscd.iterations);
     total_splits += last.splits;
     unconverged_steps += last.unconverged;
+    cycles += last.cycles;
     worst_error = std::max(worst_error, last.worst_error);
     max_overlap = std::max(max_overlap, last.max_overlap);
     max_penetration = std::max(max_penetration, last.nscd.penetration);

@@ -63,6 +63,7 @@ class Simulation {
   double last_error = 0;
   long total_splits = 0;       // solves redone as two halves
   long unconverged_steps = 0;  // sub-steps accepted at the cap
+  long cycles = 0;             // solves stopped in a cycle
   double worst_error = 0;      // their largest error (m)
   double max_overlap = 0;      // largest overlap measured from positions (m)
   double stepping_seconds = 0; // wall time inside advance() in this invocation

@@ -122,7 +122,7 @@ std::string sample_key(const Deck& deck) {
   os.precision(17);
   for (const char* k : {"column/width", "column/aspect_ratio", "column/disk_diameter", "column/polydispersity",
                         "column/four_disk_fraction", "column/theta0", "column/theta_spread", "column/settle_ke",
-                        "column/settle_max_time", "column/floor_length", "column/preparation_friction", "column/preparation_dt", "column/preparation_substep_fraction",
+                        "column/settle_max_time", "column/settle_drop", "column/settle_window", "column/floor_length", "column/preparation_friction", "column/preparation_dt", "column/preparation_substep_fraction",
                         "column/preparation_alert", "column/preparation_tol", "physics/density", "physics/friction_grain",
                         "physics/friction_wall", "nscd/dt", "nscd/tol", "nscd/alert", "nscd/substep_fraction"})
     os << deck.num(k) << ";";
@@ -133,7 +133,7 @@ std::string sample_key(const Deck& deck) {
   if (deck.text("column/preparation_solver") == "nscd")
     os << ";" << deck.num("nscd/omega") << ";" << deck.num("nscd/active_fraction") << ";" << deck.integer("nscd/check_every")
      << ";" << deck.integer("nscd/max_splits") << ";" << deck.flag("nscd/alternate_order") << ";"
-     << deck.flag("nscd/active_set") << ";" << deck.flag("nscd/stagnation_exit") << ";"
+     << deck.flag("nscd/active_set") << ";" << deck.flag("nscd/stagnation_exit") << ";" << deck.flag("nscd/cycle_exit") << ";"
      << deck.flag("nscd/incremental_colours") << ";" << deck.integer("nscd/alternate_after");
   // nscd/fused_sweep is left out: it gives the same result bit for bit.
   // FNV-1a: a stable name for the sample file.
@@ -184,6 +184,13 @@ double relative_ke(const Engine& e, double d) {
   return en.mass > 0 ? en.ek() / (en.mass * g * d) : 0.0;
 }
 
+// Mass-weighted mean height of the grain centres along gravity, E_p / (M g).
+double mean_height(const Engine& e) {
+  auto en = energies(e);
+  double g = std::hypot(e.settings.gx, e.settings.gy);
+  return en.mass > 0 ? en.ep / (en.mass * g) : 0.0;
+}
+
 }  // namespace
 
 int run_column(Simulation& sim, bool restart) {
@@ -195,8 +202,9 @@ int run_column(Simulation& sim, bool restart) {
   const std::string sample_path = deck.text("column/sample_dir") + "/sample_" + sample_key(deck) + ".h5";
   std::vector<char> moving_mask;
   std::vector<double> x_release, y_release;
-  // stage_marks: [0] start of the current stage, [1] release time, [2] H0, [3] porosity.
-  if (sim.stage_marks.size() < 4) sim.stage_marks.assign(4, 0.0);
+  // stage_marks: [0] start of the current stage, [1] release time, [2] H0, [3] porosity,
+  // [4] start of the current settling window and [5] the mean height then.
+  if (sim.stage_marks.size() < 6) sim.stage_marks.resize(6, 0.0);
 
   const bool immersed = deck.has("fluid");
   std::unique_ptr<ImmersedFluid> fluid;  // built at the release
@@ -225,7 +233,27 @@ int run_column(Simulation& sim, bool restart) {
     if (immersed) row.push_back(fluid ? fluid->kinetic_energy() : 0.0);
     return row;
   };
-  auto settled = [&]() { return sim.time - sim.stage_marks[0] > 0.05 && relative_ke(sim.engine, d) < settle_ke; };
+  const double drop = deck.num("column/settle_drop") * d, window = deck.num("column/settle_window");
+  auto settled = [&]() {
+    if (sim.time - sim.stage_marks[0] <= 0.05) return false;
+    const double ke = relative_ke(sim.engine, d);
+    if (ke < settle_ke) return true;
+    if (drop <= 0) return false;
+    // At rest as the packing sees it: the mean height stopped moving over a whole window.
+    // The window's start is a stage mark, so a restart ends the stage at the same step.
+    auto& m = sim.stage_marks;
+    const double z = mean_height(sim.engine);
+    if (m[4] <= m[0]) {  // the first window of this stage
+      m[4] = sim.time;
+      m[5] = z;
+      return false;
+    }
+    if (sim.time - m[4] < window - 1e-12) return false;
+    const bool still = ke < 1e-2 && std::fabs(z - m[5]) < drop;
+    m[4] = sim.time;
+    m[5] = z;
+    return still;
+  };
   auto settle = [&](int stage, const std::string& name) -> bool {
     sim.stage = stage;
     sim.stage_name = name;
@@ -258,6 +286,7 @@ int run_column(Simulation& sim, bool restart) {
     sim.stage = kSettleFree + 1;
     out.log("reusing sample " + sample_path);
   } else if (!resumed) {
+    if (deck.flag("column/reuse_sample")) out.log("making the sample (it will be cached as " + sample_path + ")");
     auto lattice = lattice_of_disks(deck, col);  // sets the wall height: before box()
     sim.engine.build(lattice, box(col));
     sim.stage = kDeposit;
@@ -289,7 +318,7 @@ int run_column(Simulation& sim, bool restart) {
       // Measured: every option of the fast-flow solver, each alone, loosened the oriented
       // sample (porosity 0.199 -> 0.205-0.213) and let its brick wall fall (docs/validation.md).
       es.omega = 1;
-      es.alternate_order = es.active_set = es.fused_sweep = es.incremental_colours = es.stagnation_exit = false;
+      es.alternate_order = es.active_set = es.fused_sweep = es.incremental_colours = es.stagnation_exit = es.cycle_exit = false;
       es.check_every = 1;
       es.max_splits = 0;
     }

@@ -77,6 +77,8 @@ void File::attr(const std::string& name, const std::string& v) {
   H5Sclose(space);
   H5Tclose(type);
 }
+bool File::has_attr(const std::string& name) const { return H5Aexists(id_, name.c_str()) > 0; }
+
 double File::attr_num(const std::string& name) const {
   hid_t a = H5Aopen(id_, name.c_str(), H5P_DEFAULT);
   if (a < 0) throw std::runtime_error("HDF5: no attribute " + name);

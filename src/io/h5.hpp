@@ -31,6 +31,7 @@ class File {
   void attr(const std::string& name, double v);
   void attr(const std::string& name, const std::string& v);
   double attr_num(const std::string& name) const;
+  bool has_attr(const std::string& name) const;
 
   // Views (rank 1 or 2, any memory space), first `n` rows.
   template <class V>

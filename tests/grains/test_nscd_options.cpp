@@ -41,20 +41,36 @@ TEST(Relaxation, OmegaOneIsTheIdentityAndRelaxedImpulsesStayOnTheCone) {
 
 // A pile of 40 3-disk grains settled in a box (at nscd/tol 1e-6), then given the
 // settings s: the contact problem of a resting pile.
+// 40 grains settled in a box (1,500 steps, once per process), rebuilt for each caller
+// with the settings s (no warm start: the first solve starts cold).
 Engine settled_pile(const EngineSettings& s) {
-  auto settle = test::settings(0, -9.81, 0.9, 0.3);
-  settle.tol = 1e-6;
-  settle.substep_fraction = 0.125;
-  Engine e(settle);
-  unsigned long long seed = 77;
   const double r = 1e-3, W = 0.03;
-  std::vector<BodySpec> b;
-  for (int i = 0; i < 40; ++i)
-    b.push_back(test::line(0.004 + 0.0075 * (i % 4) + 0.0003 * rnd(seed), 0.004 + 0.007 * (i / 4), 3, r,
-                           6.28 * rnd(seed), 1840.0));
-  e.build(b, {{0, 0, W, 0, 1, false}, {0, 0, 0, 0.3, 1, false}, {W, 0, W, 0.3, 1, false}});
-  for (int i = 0; i < 1500; ++i) e.step(2e-4);
-  e.settings = s;
+  const std::vector<SegmentSpec> box{{0, 0, W, 0, 1, false}, {0, 0, 0, 0.3, 1, false}, {W, 0, W, 0.3, 1, false}};
+  static std::vector<BodySpec> settled;
+  if (settled.empty()) {
+    auto settle = test::settings(0, -9.81, 0.9, 0.3);
+    settle.tol = 1e-6;
+    settle.substep_fraction = 0.125;
+    Engine e(settle);
+    unsigned long long seed = 77;
+    for (int i = 0; i < 40; ++i)
+      settled.push_back(test::line(0.004 + 0.0075 * (i % 4) + 0.0003 * rnd(seed), 0.004 + 0.007 * (i / 4), 3, r,
+                                   6.28 * rnd(seed), 1840.0));
+    e.build(settled, box);
+    for (int i = 0; i < 1500; ++i) e.step(2e-4);
+    auto q = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.bodies.q);
+    auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.bodies.v);
+    for (int k = 0; k < e.bodies.n; ++k) {
+      settled[k].x = q(k, 0);
+      settled[k].y = q(k, 1);
+      settled[k].angle = q(k, 2);
+      settled[k].vx = v(k, 0);
+      settled[k].vy = v(k, 1);
+      settled[k].omega = v(k, 2);
+    }
+  }
+  Engine e(s);
+  e.build(settled, box);
   return e;
 }
 
@@ -133,6 +149,26 @@ TEST(Split, CappedSolvesAreSplitThenAcceptedAndCounted) {
   st = e.step(2e-4);
   EXPECT_EQ(st.splits, 0);
   EXPECT_EQ(st.unconverged, st.substeps);
+}
+
+TEST(CycleWatch, AnExactRepeatIsACycleASlowDecreaseIsNot) {
+  CycleWatch w;
+  EXPECT_FALSE(w.repeats(1e-6));  // nothing seen yet
+  // Slow convergence: each change 1e-9 below the last is no cycle, however long.
+  for (int i = 0; i < 100; ++i) {
+    const double e = 1e-6 * (1 - 1e-9 * i);
+    EXPECT_FALSE(w.repeats(e)) << i;
+    w.push(e);
+  }
+  // A two-cycle: a, b, a.
+  CycleWatch c;
+  c.push(2.818342262e-6);
+  c.push(3.1e-6);
+  EXPECT_TRUE(c.repeats(2.818342262e-6));
+  // Only the last four count.
+  for (double e : {4e-6, 5e-6, 6e-6, 7e-6}) c.push(e);
+  EXPECT_FALSE(c.repeats(2.818342262e-6));
+  EXPECT_TRUE(c.repeats(4e-6));
 }
 
 TEST(Stagnation, GivesUpBeforeTheCapWhenTheRateCannotReachTol) {
