@@ -5,7 +5,11 @@
 
 #include <mpi.h>
 
+#include <unistd.h>
+
 #include <Kokkos_Core.hpp>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -64,7 +68,23 @@ int cli_main(int argc, char** argv) {
     else args.push_back(argv[i]);
   }
   int kargc = int(kargs.size());
+  // Without OMP_PROC_BIND Kokkos warns on every command. talus wants unbound threads:
+  // its cores are often shared (a pinned thread that is descheduled stalls every
+  // barrier of the sweep) and the tests and benchmarks ran unbound. With neither
+  // variable set the OpenMP runtime binds nothing (GNU's has read them at load time
+  // anyway), so this changes no binding, only the warning; a user's choice stands.
+  if (!std::getenv("OMP_PROC_BIND") && !std::getenv("OMP_PLACES")) setenv("OMP_PROC_BIND", "false", 0);
+  // Kokkos prints its other warnings (oversubscription) with printf on stdout, which
+  // carries talus' machine-readable output (defaults, check): send them to stderr.
+  std::fflush(stdout);
+  const int saved_stdout = dup(STDOUT_FILENO);
+  if (saved_stdout >= 0) dup2(STDERR_FILENO, STDOUT_FILENO);
   Kokkos::initialize(kargc, kargs.data());
+  std::fflush(stdout);
+  if (saved_stdout >= 0) {
+    dup2(saved_stdout, STDOUT_FILENO);
+    close(saved_stdout);
+  }
   int rc = 0;
   {
     int rank = 0;

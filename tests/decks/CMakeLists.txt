@@ -78,12 +78,23 @@ deck_set_test(array_garbage 2 "key 'physics/gravity': expected a list of numbers
 deck_set_test(valid 0 "minimal[.]yaml: ok" --set nscd/dt=2e-4 --set=nscd/solver=gauss_seidel
               --set physics/gravity=[0,-9.81] --set run/plot=true)
 
-# 5. The schema printed by `talus defaults` is itself a valid deck.
-add_test(NAME deck_defaults_roundtrip
-         COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus>
-                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/deck_defaults_roundtrip
-                 -P ${TALUS_DECKS_DIR}/defaults_roundtrip.cmake)
-set_tests_properties(deck_defaults_roundtrip PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV}")
+# 5. The schema printed by `talus defaults` is itself a valid deck, and stdout holds
+# nothing else: also without OMP_PROC_BIND/OMP_PLACES (a new user's environment) and
+# oversubscribed (Kokkos then warns with printf).
+foreach(variant "" _no_omp_env _oversubscribed)
+  set(name deck_defaults_roundtrip${variant})
+  set(opts)
+  if(variant)
+    list(APPEND opts -DCLEAN_ENV=ON)
+  endif()
+  if(variant STREQUAL "_oversubscribed")
+    list(APPEND opts -DOVERSUBSCRIBE=ON)
+  endif()
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/${name}
+                   ${opts} -P ${TALUS_DECKS_DIR}/defaults_roundtrip.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV}")
+endforeach()
 
 # 6. Other command-line errors and --version.
 deck_cli_test(deck_missing_file EXPECT_RC 2
