@@ -1,4 +1,5 @@
-# Every test runs on the default backend with 1 and 2 threads.
+# Tests run on the default backend. GoogleTest executables run with 1 and 2 threads
+# (talus_gtest); the script tests run once (README.md, "Test labels").
 set(TALUS_TEST_ENV "OMP_PROC_BIND=false;OMP_WAIT_POLICY=PASSIVE;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 set(TALUS_MPIRUN ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG})
 

@@ -2,6 +2,8 @@
 // fluid-only run writes its summary and an XDMF collection.
 #include <gtest/gtest.h>
 
+#include <stdlib.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -48,12 +50,16 @@ TEST(FluidDecks, UnknownFluidKeyIsRejected) {
 TEST(FluidDecks, PoiseuilleRunWritesSummaryAndXdmf) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  int size = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  const std::string dir =
-      std::filesystem::temp_directory_path().string() + "/talus_fluid_deck_" + std::to_string(size);
-  if (rank == 0) std::filesystem::remove_all(dir);
-  MPI_Barrier(MPI_COMM_WORLD);
+  // A fresh folder per run, made by rank 0 and shared with the others: the 1- and 2-thread
+  // (and 1- and 2-rank) variants run at once under ctest -j.
+  std::string pattern = std::filesystem::temp_directory_path().string() + "/talus_fluid_deck_XXXXXX";
+  if (rank == 0 && !mkdtemp(pattern.data())) pattern.clear();
+  int length = int(pattern.size());
+  MPI_Bcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  pattern.resize(length);
+  MPI_Bcast(pattern.data(), length, MPI_CHAR, 0, MPI_COMM_WORLD);
+  ASSERT_FALSE(pattern.empty()) << "mkdtemp failed";
+  const std::string dir = pattern;
   Deck d = load_deck(input("fluid_poiseuille.yaml"), {"fluid/mesh/cells=[16, 4]"});
   Output out(dir, rank == 0, true);
   fluid::run_case(d, out);
@@ -69,4 +75,6 @@ TEST(FluidDecks, PoiseuilleRunWritesSummaryAndXdmf) {
     EXPECT_NE(ss.str().find("CollectionType=\"Temporal\""), std::string::npos);
     EXPECT_NE(ss.str().find("porosity"), std::string::npos);
   }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (rank == 0) std::filesystem::remove_all(dir);
 }

@@ -1,5 +1,6 @@
 #pragma once
 // Small builders shared by the grain tests.
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -21,6 +22,12 @@ inline BodySpec line(double x, double y, int n, double r, double angle = 0.0, do
   return b;
 }
 
+// A host copy of a View.
+template <class V>
+auto host(const V& v) {
+  return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+}
+
 struct HostBodies {
   std::vector<double> x, y, th, vx, vy, w;
 };
@@ -37,6 +44,45 @@ inline HostBodies read(const Engine& e) {
     h.w.push_back(v(k, 2));
   }
   return h;
+}
+
+// World centre of a disk at offset (ox, oy) in the frame of a body at (bx, by, angle th).
+inline void disk_centre(double bx, double by, double th, double ox, double oy, double& cx, double& cy) {
+  const double c = std::cos(th), s = std::sin(th);
+  cx = bx + c * ox - s * oy;
+  cy = by + s * ox + c * oy;
+}
+
+// Largest overlap of two disks of different bodies, or of a disk and an active segment,
+// measured here from the body poses and the disk offsets (brute force: independent of the
+// detector and of the engine's disk positions).
+inline double measured_overlap(const Engine& e) {
+  auto q = host(e.bodies.q);
+  auto off = host(e.disks.offset);
+  auto rad = host(e.disks.radius);
+  auto body = host(e.disks.body);
+  auto ends = host(e.segments.ends);
+  auto active = host(e.segments.active);
+  Kokkos::View<double* [2], Kokkos::HostSpace> x("x", e.disks.n);
+  for (int i = 0; i < e.disks.n; ++i) {
+    const int k = body(i);
+    disk_centre(q(k, 0), q(k, 1), q(k, 2), off(i, 0), off(i, 1), x(i, 0), x(i, 1));
+  }
+  double o = 0;
+  for (int i = 0; i < e.disks.n; ++i) {
+    for (int j = i + 1; j < e.disks.n; ++j) {
+      const double dx = x(j, 0) - x(i, 0), dy = x(j, 1) - x(i, 1), reach = rad(i) + rad(j);
+      if (body(i) == body(j) || std::fabs(dx) > reach || std::fabs(dy) > reach) continue;
+      o = std::max(o, rad(i) + rad(j) - std::hypot(dx, dy));
+    }
+    for (int s = 0; s < e.segments.n; ++s) {
+      if (!active(s)) continue;
+      const double ax = ends(s, 0), ay = ends(s, 1), ex = ends(s, 2) - ax, ey = ends(s, 3) - ay;
+      const double t = std::clamp(((x(i, 0) - ax) * ex + (x(i, 1) - ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+      o = std::max(o, rad(i) - std::hypot(x(i, 0) - ax - t * ex, x(i, 1) - ay - t * ey));
+    }
+  }
+  return o;
 }
 
 // TALUS_NSCD_VARIANT selects a solver option bundle on top of the defaults, so the same

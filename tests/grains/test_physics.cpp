@@ -156,6 +156,92 @@ TEST(Collision, HeadOnInelasticClustersConserveMomentum) {
   EXPECT_NEAR(h.vx[0], p0 / (m(0) + m(1)), 1e-12);
 }
 
+// An off-centre impact without gravity: a spinning 3-disk grain strikes the lowest disk
+// of a 4-disk grain that stands across its path, far below that grain's centre. The two
+// impulses of a contact act at one point, so the linear momentum and the angular
+// momentum about any fixed point are conserved to round-off (Moreau-Jean moves bodies
+// with the new velocity: the arms of step n make the torque). Measured from the disk
+// positions: no step closes more than a pair's gap, and after the impact none overlaps.
+TEST(Collision, OffCentreImpactConservesMomentaAndDoesNotApproach) {
+  Engine e(settings(0, 0, 0.9, 0.3));
+  const double r = 0.01, dt = 1e-4, ox = 0.3, oy = -0.2;  // (ox, oy): the fixed point
+  auto a = line(-0.05, 0.0, 3, r), b = line(0.05, 0.025, 4, r, M_PI / 2);
+  a.vx = 1.0;
+  a.omega = 2.0;
+  b.vx = -0.5;
+  b.vy = 0.1;
+  e.build({a, b}, {});
+  auto m = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.bodies.mass);
+  auto I = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.bodies.inertia);
+  struct Momenta {
+    double px = 0, py = 0, L = 0, size = 0;  // size: sum of |terms|, the round-off scale of L
+  };
+  auto momenta = [&](const test::HostBodies& h) {
+    Momenta p;
+    for (int k = 0; k < 2; ++k) {
+      p.px += m(k) * h.vx[k];
+      p.py += m(k) * h.vy[k];
+      const double orbit = m(k) * ((h.x[k] - ox) * h.vy[k] - (h.y[k] - oy) * h.vx[k]);
+      p.L += orbit + I(k) * h.w[k];
+      p.size += std::fabs(orbit) + std::fabs(I(k) * h.w[k]);
+    }
+    return p;
+  };
+  auto h0 = read(e);
+  const Momenta p0 = momenta(h0);
+  // Disk centres in the body frame, and their bodies.
+  auto off = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.disks.offset);
+  auto db = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.disks.body);
+  // Pairs of disks (one of each grain) nearer than r / 100 at the start of a step: none
+  // approaches faster than its gap closes in the step.
+  int impact_step = -1, near_after = 0;
+  double worst_approach = -1, worst_overlap = 0;
+  test::HostBodies h = h0;
+  for (int step = 0; step < 1200; ++step) {  // they meet near step 400
+    const test::HostBodies before = h;
+    e.step(dt);
+    h = read(e);
+    for (int i = 0; i < e.disks.n; ++i)
+      for (int j = 0; j < e.disks.n; ++j) {
+        if (db(i) != 0 || db(j) != 1) continue;
+        // Disk centres at the start of the step, the normal from i to j, the contact point.
+        double xi, yi, xj, yj;
+        test::disk_centre(before.x[0], before.y[0], before.th[0], off(i, 0), off(i, 1), xi, yi);
+        test::disk_centre(before.x[1], before.y[1], before.th[1], off(j, 0), off(j, 1), xj, yj);
+        const double dist = std::hypot(xj - xi, yj - yi), nx = (xj - xi) / dist, ny = (yj - yi) / dist;
+        const double gap = dist - 2 * r;
+        if (gap > 0.01 * r) continue;
+        const double px = xi + r * nx, py = yi + r * ny;
+        auto point_v = [&](int k, double& vx, double& vy) {  // v + omega x (p - centre), after the step
+          vx = h.vx[k] - h.w[k] * (py - before.y[k]);
+          vy = h.vy[k] + h.w[k] * (px - before.x[k]);
+        };
+        double vax, vay, vbx, vby;
+        point_v(0, vax, vay);
+        point_v(1, vbx, vby);
+        const double un = (vbx - vax) * nx + (vby - vay) * ny;
+        worst_approach = std::max(worst_approach, -un - std::max(gap, 0.0) / dt);
+        if (impact_step >= 0 && step > impact_step) {
+          ++near_after;
+          worst_overlap = std::max(worst_overlap, -gap);
+        }
+        if (impact_step < 0 && gap + un * dt < 1e-6 * r) impact_step = step;
+      }
+  }
+  EXPECT_GE(impact_step, 0);  // the impact happened ...
+  EXPECT_GT(near_after, 0);   // ... and the pair was watched after it
+  EXPECT_LT(worst_overlap, 1e-9 * r);
+  EXPECT_LT(worst_approach, 1e-7);  // m/s, against an impact speed of 1.5 m/s
+  const Momenta p = momenta(h);
+  EXPECT_NEAR(p.px, p0.px, 1e-13 * std::fabs(p0.px));
+  EXPECT_NEAR(p.py, p0.py, 1e-13 * std::fabs(p0.px));
+  EXPECT_NEAR(p.L, p0.L, 1e-13 * p0.size);
+  // It was off-centre: the impact changed both spins and sent b's centre off its line.
+  EXPECT_GT(std::fabs(h.w[1]), 1.0);
+  EXPECT_GT(std::fabs(h.w[0] - a.omega), 1.0);
+  EXPECT_GT(std::fabs(h.vy[1] - b.vy), 0.01);
+}
+
 // A hundred and twenty grains dropped in a closed box. With a converged contact
 // solve the scheme dissipates; at nscd/tol = 1e-7 m, rises of up to 1e-4 of E_p per
 // step were measured (GS residual work), so the test solves to 1e-9 m.
@@ -178,17 +264,17 @@ TEST(Deposition, BoxOfGrainsIsDissipativeWithSmallOverlap) {
   const double H = 0.5;
   e.build(b, {{0, 0, W, 0, 1, false}, {0, 0, 0, H, 1, false}, {W, 0, W, H, 1, false}, {0, H, W, H, 1, false}});
   const double dt = 2e-4;
-  double e_prev = 1e300, max_pen = 0, max_rise = 0;
+  double e_prev = 1e300, max_overlap = 0, max_rise = 0;
   for (int i = 0; i < 2500; ++i) {
-    auto st = e.step(dt);
-    max_pen = std::max(max_pen, st.nscd.penetration);
+    e.step(dt);
+    max_overlap = std::max(max_overlap, test::measured_overlap(e));  // the positions, not the solver's estimate
     auto en = energies(e);
     double tot = en.ep + en.ek();
     max_rise = std::max(max_rise, tot - e_prev);
     e_prev = tot;
   }
   auto en = energies(e);
-  EXPECT_LT(max_pen, 0.01 * 2 * r);
+  EXPECT_LT(max_overlap, 0.01 * 2 * r);
   // E_k + E_p never increases (to round-off of the energy sums).
   EXPECT_LT(max_rise, 1e-6 * std::fabs(en.ep));
   EXPECT_LT(en.ek(), 1e-3 * std::fabs(en.ep));  // it has come (nearly) to rest
