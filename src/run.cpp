@@ -1,6 +1,7 @@
 // run_deck: output folder, banner, scene dispatch, summary, plots.
 #include "run.hpp"
 
+#include <hdf5.h>
 #include <mpi.h>
 
 #include <chrono>
@@ -52,12 +53,30 @@ void summarise_engine(Simulation& sim) {
   s.set("state_hash", state_hash(sim.engine));
 }
 
+// --restart resumes a checkpoint: a missing or unreadable one is bad input, answered
+// before anything is written (HDF5's own error stack is silenced for the probe).
+void check_restart(const std::string& dir) {
+  const std::string p = dir + "/checkpoint.h5";
+  if (!std::filesystem::is_regular_file(p))
+    throw DeckError("--restart: no checkpoint " + p + " (run without --restart to start afresh)");
+  H5E_auto2_t report = nullptr;
+  void* report_data = nullptr;
+  H5Eget_auto2(H5E_DEFAULT, &report, &report_data);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  H5Eset_auto2(H5E_DEFAULT, report, report_data);
+  if (f < 0)
+    throw DeckError("--restart: " + p + " is not a readable HDF5 checkpoint (corrupt, truncated or not talus')");
+  H5Fclose(f);
+}
+
 }  // namespace
 
 int run_deck(const Deck& deck, const RunOptions& opt) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   std::string dir = opt.out.empty() ? "out/" + deck.name : opt.out;
+  if (opt.restart) check_restart(dir);
   Output out(dir, rank == 0, opt.quiet);
   out.write("deck.yaml", deck_to_yaml(deck));
   std::istringstream banner(version_text());

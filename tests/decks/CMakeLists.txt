@@ -38,8 +38,21 @@ foreach(deck IN LISTS TALUS_BAD_DECKS)
                   REGEX "deck [^ ]*/bad/${name}[.]yaml: ${expect}" LABELS unit)
 endforeach()
 
-# 2. Good decks pass.
-foreach(name minimal bodies tiny_run)
+# 1b. Bytes that cannot carry an expect line (raw/): `talus check` exits 2 and names the
+# file and the line.
+macro(deck_raw_test name regex)
+  talus_deck_test(deck_raw_${name} DECK ${TALUS_DECKS_DIR}/raw/${name}.yaml EXPECT_RC 2
+                  REGEX "deck [^ ]*/raw/${name}[.]yaml: ${regex}" LABELS unit)
+endmacro()
+deck_raw_test(empty "no 'talus:' section .the file is empty.")
+deck_raw_test(blank "no 'talus:' section .the file is blank or comments only.")
+deck_raw_test(nul_byte "line 4: column 12: a NUL byte: binary data, not a text deck")
+deck_raw_test(binary "line 1: column 1: control character 0x7f: binary data, not a text deck")
+deck_raw_test(invalid_utf8 "line 4: column 15: invalid UTF-8 .byte 0xe9.: a deck is ASCII text")
+deck_raw_test(non_ascii "line 4: column 15: a non-ASCII character: a deck is ASCII text")
+
+# 2. Good decks pass (bom_crlf: minimal.yaml with a byte-order mark and CRLF line ends).
+foreach(name minimal bodies tiny_run bom_crlf)
   talus_deck_test(deck_good_${name} DECK ${TALUS_DECKS_DIR}/good/${name}.yaml EXPECT_RC 0
                   REGEX "deck [^ ]*/good/${name}[.]yaml: ok" LABELS unit)
 endforeach()
@@ -51,6 +64,23 @@ deck_cli_test(deck_run_bad_deck_writes_nothing DECK ${TALUS_DECKS_DIR}/bad/negat
 deck_cli_test(deck_run_bad_set_writes_nothing DECK ${TALUS_DECKS_DIR}/good/minimal.yaml
               EXPECT_RC 2 REGEX "key 'nscd/tolerance': unknown key"
               ABSENT @OUT@/run ARGS run @DECK@ --out @OUT@/run --set nscd/tolerance=1e-6)
+
+deck_cli_test(deck_run_binary_writes_nothing DECK ${TALUS_DECKS_DIR}/raw/nul_byte.yaml
+              EXPECT_RC 2 REGEX "line 4: column 12: a NUL byte" ABSENT @OUT@/run ARGS run @DECK@ --out @OUT@/run)
+deck_cli_test(deck_run_duplicate_writes_nothing DECK ${TALUS_DECKS_DIR}/bad/duplicate_nested_key.yaml
+              EXPECT_RC 2 REGEX "key 'scene/bodies/ball/radius' is given twice" ABSENT @OUT@/run
+              ARGS run @DECK@ --out @OUT@/run)
+# An output folder that cannot be made (its parent is a file): exit 1 with the reason.
+deck_cli_test(deck_run_unwritable_out DECK ${TALUS_DECKS_DIR}/good/tiny_run.yaml EXPECT_RC 1
+              REGEX "talus: error: .*Not a directory.*tiny_run[.]yaml/run" ARGS run @DECK@ --out @DECK@/run)
+# --restart without a checkpoint, or with one HDF5 cannot read: exit 2, nothing written.
+deck_cli_test(deck_restart_missing DECK ${TALUS_DECKS_DIR}/good/tiny_run.yaml EXPECT_RC 2
+              REGEX "--restart: no checkpoint [^ ]*/run/checkpoint[.]h5" ABSENT @OUT@/run
+              ARGS run @DECK@ --out @OUT@/run --restart)
+add_test(NAME deck_restart_corrupt
+         COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DDECK=${TALUS_DECKS_DIR}/good/tiny_run.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/deck_restart_corrupt -P ${TALUS_DECKS_DIR}/restart_corrupt.cmake)
+set_tests_properties(deck_restart_corrupt PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV}")
 
 # 4. --set overrides are validated like deck values.
 set(_good ${TALUS_DECKS_DIR}/good/minimal.yaml)

@@ -44,6 +44,21 @@ TEST(Deck, ErrorsNameTheFileAndTheKey) {
   expect_error("talus:\n  run:\n    seed: 1.5\n", "run/seed");
 }
 
+// A byte-order mark and CRLF line ends are accepted and change nothing: the resolved
+// deck is the same text, quoted strings and lists included.
+TEST(Deck, ByteOrderMarkAndCrlfLoadAsWithout) {
+  const std::string lf =
+      "# comment\ntalus:\n  run:\n    title: 'a b'\n    seed: 7\n  physics:\n    gravity: [0.0, -9.0]\n";
+  std::string crlf;
+  for (char c : lf) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  const std::string plain = deck_to_yaml(load_deck_text(lf, "lf.yaml"));
+  EXPECT_EQ(deck_to_yaml(load_deck_text(crlf, "crlf.yaml")), plain);
+  EXPECT_EQ(deck_to_yaml(load_deck_text("\xEF\xBB\xBF" + lf, "bom.yaml")), plain);
+  EXPECT_EQ(deck_to_yaml(load_deck_text("\xEF\xBB\xBF" + crlf, "bom_crlf.yaml")), plain);
+  EXPECT_EQ(load_deck_text(crlf, "crlf.yaml").text("run/title"), "a b");
+  EXPECT_EQ(load_deck_text(crlf, "crlf.yaml").array("physics/gravity")[1], -9.0);
+}
+
 TEST(Deck, DefaultsTextIsAValidDeck) {
   auto d = load_deck_text(schema_to_yaml(), "defaults.yaml");
   EXPECT_DOUBLE_EQ(d.num("column/width"), 0.29);

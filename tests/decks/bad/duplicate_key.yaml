@@ -1,5 +1,5 @@
 # fault: a key given twice in one section
-# expect: not a valid YAML deck: .*"dt" already exists
+# expect: key 'nscd/dt' is given twice .lines 5 and 6.
 talus:
   nscd:
     dt: 1.0e-4

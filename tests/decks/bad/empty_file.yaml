@@ -1,2 +1,2 @@
 # fault: a deck with no content but this comment
-# expect: not a valid YAML deck
+# expect: no 'talus:' section .the file is blank or comments only.

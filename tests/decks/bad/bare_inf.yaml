@@ -1,0 +1,5 @@
+# fault: the bare word -inf for a number
+# expect: key 'column/max_time': expected a number, got '-inf'
+talus:
+  column:
+    max_time: -inf

@@ -1,0 +1,5 @@
+# fault: a negative number of bins
+# expect: key 'column/profile_bins': value -3 is out of range
+talus:
+  column:
+    profile_bins: -3

@@ -1,0 +1,4 @@
+# a title in UTF-8: still not ASCII
+talus:
+  run:
+    title: café
