@@ -21,6 +21,7 @@ class NeighbourList {
   Detector full_;
   Contacts cand_;   // candidate pairs (only their keys are used)
   vec2_v x_ref_;    // disk positions when the candidates were found
+  int_v all_active_;  // every segment on, for the candidate search
   double alert_ = -1, skin_ = -1;
   int ns_ = -1;
   const void* x_data_ = nullptr;
@@ -51,8 +52,11 @@ inline void NeighbourList::run(const Bodies& b, const Disks& d, const Segments& 
   if (stale(d, s, alert, skin)) {
     // Inactive gates stay candidates (a segment may be switched on again).
     Segments all = s;
-    all.active = int_v("NeighbourList::all_active", s.n);
-    Kokkos::deep_copy(all.active, 1);
+    if (int(all_active_.extent(0)) != s.n) {
+      all_active_ = int_v("NeighbourList::all_active", s.n);
+      Kokkos::deep_copy(all_active_, 1);
+    }
+    all.active = all_active_;
     full_.run(b, d, all, m, alert + skin, cand_);
     if (int(x_ref_.extent(0)) != d.n) x_ref_ = vec2_v("NeighbourList::x_ref", d.n);
     Kokkos::deep_copy(x_ref_, d.x);

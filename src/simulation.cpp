@@ -61,7 +61,8 @@ EngineSettings engine_settings(const Deck& deck) {
 }
 
 Simulation::Simulation(const Deck& d, Output& o)
-    : deck(d), out(o), engine(engine_settings(d)), dt(d.num("nscd/dt")) {
+    : deck(d), out(o), engine(engine_settings(d)), dt(d.num("nscd/dt")),
+      max_grain_speed_(d.num("run/max_grain_speed")), max_overlap_(d.num("run/max_overlap")) {
   wall_start_ = wall_last_progress_ = wall_now();
   base_columns_ = {"time",     "step",   "stage",   "ep",          "ekx",     "eky",     "ekr",
                    "iterations", "error", "contacts", "colours", "penetration", "substeps", "overlap", "splits", "unconverged"};
@@ -110,19 +111,24 @@ void Simulation::write_series_row() {
   out.series().row(r);
 }
 
-// The grain with the largest value of score(k) (the lowest index among equals, so the
-// message does not depend on the thread count), and that value.
+// The largest value of score(k) over [0, n).
 template <class Score>
-static std::pair<int, double> worst(int n, Score score) {
+static double largest(int n, Score score) {
   double top = 0;
-  Kokkos::parallel_reduce("Simulation::worst", range_t(0, n),
+  Kokkos::parallel_reduce("Simulation::largest", range_t(0, n),
                           KOKKOS_LAMBDA(int k, double& m) { m = Kokkos::Experimental::fmax(m, score(k)); },
                           Kokkos::Max<double>(top));
+  return top;
+}
+
+// The lowest index whose score is `top` (so a message does not depend on the thread count).
+template <class Score>
+static int first_at(int n, double top, Score score) {
   int at = n;
-  Kokkos::parallel_reduce("Simulation::worst_index", range_t(0, n),
+  Kokkos::parallel_reduce("Simulation::first_at", range_t(0, n),
                           KOKKOS_LAMBDA(int k, int& i) { if (score(k) == top && k < i) i = k; },
                           Kokkos::Min<int>(at));
-  return {at, top};
+  return at;
 }
 
 // Called after every step, before anything is written: a non-finite state, a grain faster
@@ -136,8 +142,12 @@ void Simulation::check_state() {
       if (!(Kokkos::Experimental::fabs(v(k, c)) < 1e12) || !(Kokkos::Experimental::fabs(q(k, c)) < 1e12)) return inf;
     return Kokkos::Experimental::sqrt(v(k, 0) * v(k, 0) + v(k, 1) * v(k, 1));
   };
-  const auto [grain, top] = worst(engine.bodies.n, speed);
-  const double vmax = deck.num("run/max_grain_speed"), omax = deck.num("run/max_overlap") * 2 * engine.r_min;
+  // One reduction per step when all is well; the grain is looked for only on a blow-up.
+  const double top = largest(engine.bodies.n, speed);
+  const double vmax = max_grain_speed_, omax = max_overlap_ * 2 * engine.r_min;
+  const bool bad = top == inf || (vmax > 0 && top > vmax) || (omax > 0 && last.max_overlap > omax);
+  if (!bad) return;
+  const int grain = first_at(engine.bodies.n, top, speed);
   std::ostringstream os;
   os.precision(6);
   auto where = [&](int b) {
@@ -155,15 +165,15 @@ void Simulation::check_state() {
     os << "interpenetration " << last.max_overlap << " m (" << last.max_overlap / (2 * engine.r_min)
        << " of the smallest disk diameter) above run/max_overlap";
     auto gap = engine.contacts.gap;
-    const auto [c, o] = worst(engine.contacts.n, KOKKOS_LAMBDA(int k) { return -gap(k); });
+    auto depth = KOKKOS_LAMBDA(int k) { return -gap(k); };
+    const double o = largest(engine.contacts.n, depth);
+    const int c = first_at(engine.contacts.n, o, depth);
     if (c < engine.contacts.n && o > 0) {
       auto cb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(engine.contacts.body, c, Kokkos::ALL));
       os << "; deepest contact of the last sub-step: " << o << " m, between "
          << (cb(0) < 0 ? std::string("a wall") : "grain " + std::to_string(cb(0))) << " and ";
       where(cb(1));
     }
-  } else {
-    return;
   }
   std::ostringstream msg;
   msg << "numerical blow-up at t = " << time << " s (step " << step << ", stage " << stage_name << "): " << os.str()

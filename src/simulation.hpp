@@ -73,6 +73,7 @@ class Simulation {
  private:
   void progress(double t_end);
   void check_state();  // BlowUp when the last step is not sound
+  double max_grain_speed_, max_overlap_;  // its limits (run/), read once
   int snapshot_index_ = 0;
   double next_snapshot_ = 0;
   double next_checkpoint_ = 0;
