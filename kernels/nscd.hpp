@@ -62,6 +62,10 @@ struct CycleWatch {
 };
 
 struct Nscd {
+  // Colours up to this many contacts are swept inline by the calling thread on host
+  // threads: on 2 threads of the small a = 2 deck, 1024 stepped fastest (256 and 4096
+  // measured too, docs/performance.md).
+  static constexpr int kInlineColour = 1024;
   NscdOptions opt;
   bool same_topology = false;  // set by the caller: contacts (keys, rows) as in the last solve
   bool keep_colours = false;   // set by the caller: the bodies are those of the last solve
@@ -71,6 +75,7 @@ struct Nscd {
   vec3_v v_prev;   // body velocities at the start of a measured iteration
   vec2_v r_next;   // Jacobi: new impulses
   std::vector<int> colour_lo_, active_lo_;  // host copies of the colour offsets
+  int inline_max_ = 0;  // colours up to this size are swept inline (host threads only)
   int topology_n_ = -1, topology_bodies_ = -1;
   bool colours_valid_ = false;
 
@@ -143,7 +148,15 @@ inline void Nscd::sweep(const Bodies& b, int it, bool full, bool mark, double om
   const bool reverse = opt.alternate && it > opt.alternate_after && (it - opt.alternate_after) % 2 == 0;
   for (int i = 0; i < nc; ++i) {
     const int col = reverse ? nc - 1 - i : i;
-    if (lo[col + 1] > lo[col]) Kokkos::parallel_for("Nscd::gauss_seidel_colour", range_t(lo[col], lo[col + 1]), s);
+    const int n = lo[col + 1] - lo[col];
+    // A small colour on host threads is swept by the calling thread: a launch (fork,
+    // barrier, waking the pool) costs more than a few hundred local solves. Its contacts
+    // share no body, so the result is that of the launch, bit for bit.
+    if (n <= inline_max_) {
+      for (int e = lo[col]; e < lo[col + 1]; ++e) s(e);
+    } else if (n > 0) {
+      Kokkos::parallel_for("Nscd::gauss_seidel_colour", range_t(lo[col], lo[col + 1]), s);
+    }
   }
 }
 
@@ -168,19 +181,24 @@ inline void Nscd::jacobi_iteration(const Bodies& b, const Contacts& c, double dt
 }
 
 // dt max_b (|dv| + |d omega| reach): the change of the velocity correction, a length.
+struct ChangeNorm {
+  vec3_v v, vp;
+  real_v reach;
+  KOKKOS_INLINE_FUNCTION void operator()(int k, double& e) const {
+    double dx = v(k, 0) - vp(k, 0), dy = v(k, 1) - vp(k, 1);
+    double s = Kokkos::Experimental::sqrt(dx * dx + dy * dy) + Kokkos::Experimental::fabs(v(k, 2) - vp(k, 2)) * reach(k);
+    if (s > e) e = s;
+  }
+};
+
 inline double Nscd::change(const Bodies& b, double dt) {
-  auto v = b.v, vp = v_prev;
-  auto reach = b.reach;
+  ChangeNorm f{b.v, v_prev, b.reach};
   double m = 0;
-  Kokkos::parallel_reduce(
-      "Nscd::change", range_t(0, b.n),
-      KOKKOS_LAMBDA(int k, double& e) {
-        double dx = v(k, 0) - vp(k, 0), dy = v(k, 1) - vp(k, 1);
-        double s = Kokkos::Experimental::sqrt(dx * dx + dy * dy) +
-                   Kokkos::Experimental::fabs(v(k, 2) - vp(k, 2)) * reach(k);
-        if (s > e) e = s;
-      },
-      Kokkos::Max<double>(m));
+  if (b.n <= inline_max_) {  // a maximum: the same whatever the order
+    for (int k = 0; k < b.n; ++k) f(k, m);
+  } else {
+    Kokkos::parallel_reduce("Nscd::change", range_t(0, b.n), f, Kokkos::Max<double>(m));
+  }
   return m * dt;
 }
 
@@ -203,6 +221,8 @@ inline double Nscd::predicted_penetration(const Bodies& b, const Contacts& c, do
 inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
   NscdStats st;
   st.contacts = c.n;
+  // One host thread: every colour inline (a launch of one thread still costs its fork).
+  if (kHostExec) inline_max_ = exec_t().concurrency() == 1 ? c.n : kInlineColour;
   // Incidence and colours follow the contact keys only: rebuilt when these changed.
   const bool rebuild = !same_topology || topology_n_ != c.n || topology_bodies_ != b.n;
   if (rebuild) {

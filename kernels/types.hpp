@@ -2,6 +2,8 @@
 // talus types: the execution space and every View the kernels touch.
 // The backend comes from Tpetra's default node (OpenMP, Serial or CUDA, whichever
 // Trilinos was built with); nothing below names a backend.
+#include <type_traits>
+
 #include <Kokkos_Core.hpp>
 #include <Tpetra_Details_DefaultTypes.hpp>
 
@@ -12,6 +14,9 @@ using exec_t = node_t::execution_space;
 using mem_t = node_t::memory_space;
 using device_t = Kokkos::Device<exec_t, mem_t>;
 using range_t = Kokkos::RangePolicy<exec_t>;
+
+// Host threads (OpenMP, Serial): small index ranges may run inline on the calling thread.
+inline constexpr bool kHostExec = std::is_same<exec_t::memory_space, Kokkos::HostSpace>::value;
 
 using real_v = Kokkos::View<double*, device_t>;     // one scalar per item
 using vec2_v = Kokkos::View<double* [2], device_t>; // (x, y) per item
