@@ -11,6 +11,7 @@
 #include "kernels/colour.hpp"
 #include "kernels/nscd_local.hpp"
 #include "kernels/nscd_sweep.hpp"
+#include "kernels/projection.hpp"
 #include "kernels/types.hpp"
 
 namespace talus {
@@ -76,12 +77,20 @@ struct Nscd {
   vec2_v r_next;   // Jacobi: new impulses
   std::vector<int> colour_lo_, active_lo_;  // host copies of the colour offsets
   int inline_max_ = 0;  // colours up to this size are swept inline (host threads only)
+  real_v proj_g_, proj_P_;  // projection: predicted gaps and position impulses, sweep order
+  vec3_v dq_;               // projection: shift of each body
   int topology_n_ = -1, topology_bodies_ = -1;
   bool colours_valid_ = false;
 
   NscdStats solve(const Bodies& b, Contacts& c, double dt);
+  // After a Gauss-Seidel solve and the position update: push contacts predicted deeper
+  // than allow back to it by shifting the bodies (kernels/projection.hpp). Returns the
+  // number of contacts that were deeper.
+  int project(const Bodies& b, const Contacts& c, double dt, double allow, int sweeps);
 
  private:
+  template <class F>
+  void for_colours(const std::vector<int>& lo, bool reverse, const char* label, const F& f) const;
   void prepare(const Bodies& b, const Contacts& c);
   void gather(const Bodies& b, const Contacts& c);
   void sweep(const Bodies& b, int it, bool full, bool mark, double omega, double threshold);
@@ -138,26 +147,31 @@ inline void Nscd::gather(const Bodies& b, const Contacts& c) {
   });
 }
 
+// The colours in order (or reversed), one after the other. A small colour on host
+// threads is swept by the calling thread: a launch (fork, barrier, waking the pool)
+// costs more than a few hundred local solves. Its contacts share no body, so the
+// result is that of the launch, bit for bit.
+template <class F>
+void Nscd::for_colours(const std::vector<int>& lo, bool reverse, const char* label, const F& f) const {
+  const int nc = colouring.ncolours;
+  for (int i = 0; i < nc; ++i) {
+    const int col = reverse ? nc - 1 - i : i;
+    const int n = lo[col + 1] - lo[col];
+    if (n <= inline_max_) {
+      for (int e = lo[col]; e < lo[col + 1]; ++e) f(e);
+    } else if (n > 0) {
+      Kokkos::parallel_for(label, range_t(lo[col], lo[col + 1]), f);
+    }
+  }
+}
+
 // One Gauss-Seidel iteration: the colours in order (reversed on even iterations when
 // alternating), all contacts or the compacted active ones.
 inline void Nscd::sweep(const Bodies& b, int it, bool full, bool mark, double omega, double threshold) {
   PackedSweep s{packed.body, packed.data, packed.list, b.v, b.inv_mass, b.inv_inertia, b.reach, packed.stamp,
                 omega, threshold, it, !full, mark};
-  const std::vector<int>& lo = full ? colour_lo_ : active_lo_;
-  const int nc = colouring.ncolours;
   const bool reverse = opt.alternate && it > opt.alternate_after && (it - opt.alternate_after) % 2 == 0;
-  for (int i = 0; i < nc; ++i) {
-    const int col = reverse ? nc - 1 - i : i;
-    const int n = lo[col + 1] - lo[col];
-    // A small colour on host threads is swept by the calling thread: a launch (fork,
-    // barrier, waking the pool) costs more than a few hundred local solves. Its contacts
-    // share no body, so the result is that of the launch, bit for bit.
-    if (n <= inline_max_) {
-      for (int e = lo[col]; e < lo[col + 1]; ++e) s(e);
-    } else if (n > 0) {
-      Kokkos::parallel_for("Nscd::gauss_seidel_colour", range_t(lo[col], lo[col + 1]), s);
-    }
-  }
+  for_colours(full ? colour_lo_ : active_lo_, reverse, "Nscd::gauss_seidel_colour", s);
 }
 
 // All contacts from the same velocities, relaxed, then velocities rebuilt per body.
@@ -343,6 +357,40 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
   st.sweep_seconds = clock.seconds();
   st.penetration = predicted_penetration(b, c, dt);
   return st;
+}
+
+inline int Nscd::project(const Bodies& b, const Contacts& c, double dt, double allow, int sweeps) {
+  if (c.n == 0 || opt.solver != "gauss_seidel") return 0;
+  if (int(proj_g_.extent(0)) < c.n) {
+    proj_g_ = real_v("Nscd::proj_g", c.capacity);
+    proj_P_ = real_v("Nscd::proj_P", c.capacity);
+  }
+  if (int(dq_.extent(0)) != b.n) dq_ = vec3_v("Nscd::dq", b.n);
+  int deeper = 0;
+  PredictGap predict{packed.body, packed.data, colouring.order, c.gap, proj_g_, proj_P_, b.v, dt};
+  Kokkos::parallel_reduce("Nscd::predict_gap", range_t(0, c.n), KOKKOS_LAMBDA(int e, int& n) {
+    double w = 0;
+    predict(e, w);
+    n += w > allow;
+  }, deeper);
+  if (deeper == 0) return 0;
+  Kokkos::deep_copy(dq_, 0.0);
+  ProjectContact pc{packed.body, packed.data, proj_g_, proj_P_, dq_, b.inv_mass, b.inv_inertia, allow};
+  // Sweeps, alternating the colour order, until no contact is deeper than the allowance
+  // by more than a tenth of it (checked every 4 sweeps) or the cap: a contact deep in a
+  // pile moves every grain above it, which takes tens of sweeps (tests/grains).
+  for (int s = 1; s <= sweeps; ++s) {
+    for_colours(colour_lo_, s % 2 == 0, "Nscd::project_colour", pc);
+    if (s % 4 != 0) continue;
+    double excess = 0;
+    Kokkos::parallel_reduce("Nscd::projection_excess", range_t(0, c.n), pc, Kokkos::Max<double>(excess));
+    if (excess <= 0.1 * allow) break;
+  }
+  auto q = b.q, dq = dq_;
+  Kokkos::parallel_for("Nscd::apply_projection", range_t(0, b.n), KOKKOS_LAMBDA(int k) {
+    for (int j = 0; j < 3; ++j) q(k, j) += dq(k, j);
+  });
+  return deeper;
 }
 
 }  // namespace talus

@@ -522,6 +522,9 @@ Deck load_deck_text(const std::string& raw, const std::string& label,
     throw DeckError("deck " + label + ": not a valid YAML deck: " + msg);
   }
   Deck deck = finish(top, label, overrides);
+  if (deck.num("nscd/overlap_projection") > 0 && deck.text("nscd/solver") != "gauss_seidel")
+    throw DeckError("deck " + label + ": key 'nscd/overlap_projection': needs nscd/solver gauss_seidel (the projection "
+                    "sweeps the colours of the Gauss-Seidel solve)");
   check_scene(deck);
   return deck;
 }

@@ -279,6 +279,8 @@ void Engine::substep(double dt, int level, StepStats& st) {
   }
   clock.reset();
   update_positions(bodies, dt);
+  if (settings.overlap_projection > 0)
+    st.projected += nscd_.project(bodies, contacts, dt, settings.overlap_projection * 2 * r_min, settings.projection_sweeps);
   refresh_disks(bodies, disks);
   Kokkos::fence();
   timers.integrate += clock.seconds();

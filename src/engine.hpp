@@ -46,6 +46,8 @@ struct EngineSettings {
   bool warm_start = true;
   double alert = 0.5;            // fraction of the smallest radius
   double skin = 0.5;             // neighbour-list skin, same unit (0: full detection each sub-step)
+  double overlap_projection = 0;  // fraction of the smallest diameter (0: off), kernels/projection.hpp
+  int projection_sweeps = 100;
   double substep_fraction = 0.125;
   int max_substeps = 64;
   double mu_grain = 0.9, mu_wall = 0.3;
@@ -58,6 +60,7 @@ struct StepStats {
   int splits = 0;            // solves that failed and were redone as two halves
   int unconverged = 0;       // sub-steps accepted at the cap after the last split
   int cycles = 0;            // solves stopped in a cycle (cycle_exit)
+  int projected = 0;         // contacts pushed back to the overlap allowance (overlap_projection)
   double worst_error = 0;    // their largest error (m)
   double max_overlap = 0;    // largest overlap measured from the positions at detection (m)
 };

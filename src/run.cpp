@@ -39,6 +39,7 @@ void summarise_engine(Simulation& sim) {
   s.set("nscd.splits", double(sim.total_splits));
   s.set("nscd.unconverged_steps", double(sim.unconverged_steps));
   s.set("nscd.cycles", double(sim.cycles));
+  s.set("nscd.projected_contacts", double(sim.projected));
   s.set("nscd.worst_unconverged_error", sim.worst_error);
   s.set("nscd.max_overlap", sim.max_overlap);
   const auto& tm = sim.engine.timers;

@@ -81,6 +81,15 @@ void register_grain_schema(Schema& s) {
         "neighbour-list skin, fraction of the smallest radius: candidate pairs are found again only once "
         "a disk moved half of it (0: full detection every sub-step; the contacts are the same either way)",
         0.0, 10.0);
+  s.num("nscd/overlap_projection", 0.0,
+        "Gauss-Seidel: after each position update, contacts predicted deeper than this fraction of the "
+        "smallest diameter are pushed back to it by shifting the grains (velocities untouched, so no kinetic "
+        "energy is injected; summary: nscd.projected_contacts); 0 for off, as in the paper",
+        0.0, 0.5);
+  s.integer("nscd/projection_sweeps", 100,
+            "most Gauss-Seidel sweeps of one overlap projection (it stops once no contact is deeper than the "
+            "allowance by a tenth of it)",
+            1, 100000);
   s.num("nscd/substep_fraction", 0.125,
         "sub-step when the fastest grain would move more than this fraction of the smallest radius",
         1e-3, 1.0);

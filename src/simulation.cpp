@@ -53,6 +53,8 @@ EngineSettings engine_settings(const Deck& deck) {
   s.warm_start = deck.flag("nscd/warm_start");
   s.alert = deck.num("nscd/alert");
   s.skin = deck.num("nscd/skin");
+  s.overlap_projection = deck.num("nscd/overlap_projection");
+  s.projection_sweeps = deck.integer("nscd/projection_sweeps");
   s.substep_fraction = deck.num("nscd/substep_fraction");
   s.max_substeps = deck.integer("nscd/max_substeps");
   s.mu_grain = deck.num("physics/friction_grain");
@@ -220,6 +222,7 @@ Simulation::Result Simulation::advance(double t_end, const std::function<bool()>
     total_splits += last.splits;
     unconverged_steps += last.unconverged;
     cycles += last.cycles;
+    projected += last.projected;
     worst_error = std::max(worst_error, last.worst_error);
     max_overlap = std::max(max_overlap, last.max_overlap);
     max_penetration = std::max(max_penetration, last.nscd.penetration);

@@ -64,6 +64,7 @@ class Simulation {
   long total_splits = 0;       // solves redone as two halves
   long unconverged_steps = 0;  // sub-steps accepted at the cap
   long cycles = 0;             // solves stopped in a cycle
+  long projected = 0;          // contacts pushed back by nscd/overlap_projection
   double worst_error = 0;      // their largest error (m)
   double max_overlap = 0;      // largest overlap measured from positions (m)
   double stepping_seconds = 0; // wall time inside advance() in this invocation

@@ -135,6 +135,9 @@ std::string sample_key(const Deck& deck) {
      << ";" << deck.integer("nscd/max_splits") << ";" << deck.flag("nscd/alternate_order") << ";"
      << deck.flag("nscd/active_set") << ";" << deck.flag("nscd/stagnation_exit") << ";" << deck.flag("nscd/cycle_exit") << ";"
      << deck.flag("nscd/incremental_colours") << ";" << deck.integer("nscd/alternate_after");
+  // Older keys stay as they were: the projection enters only when on.
+  if (deck.text("column/preparation_solver") == "nscd" && deck.num("nscd/overlap_projection") > 0)
+    os << ";proj" << deck.num("nscd/overlap_projection") << ";" << deck.integer("nscd/projection_sweeps");
   // nscd/fused_sweep is left out: it gives the same result bit for bit.
   // FNV-1a: a stable name for the sample file.
   unsigned long long h = 1469598103934665603ull;
@@ -321,6 +324,7 @@ int run_column(Simulation& sim, bool restart) {
       es.alternate_order = es.active_set = es.fused_sweep = es.incremental_colours = es.stagnation_exit = es.cycle_exit = false;
       es.check_every = 1;
       es.max_splits = 0;
+      es.overlap_projection = 0;
     }
   }
   if (sim.stage == kDeposit) {

@@ -41,6 +41,8 @@ talus_script_test(determinism_threads determinism.cmake DEFS DECK=${TALUS_DECKS_
 # the solver before them (legacy), over-relaxation, the active set, tight caps.
 talus_script_test(determinism_threads_overrelaxed determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
                   "SETS=nscd/omega=1.4|nscd/max_iterations=200" LABELS physics regression)
+talus_script_test(determinism_threads_projection determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
+                  "SETS=nscd/overlap_projection=0.002" LABELS physics regression)
 talus_script_test(determinism_threads_active_set determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
                   "SETS=nscd/active_set=true|nscd/max_iterations=200" LABELS physics regression)
 talus_script_test(determinism_threads_checked determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml

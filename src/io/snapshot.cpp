@@ -141,6 +141,7 @@ struct CheckpointIO {
     f.attr("total_splits", double(s.total_splits));
     f.attr("unconverged_steps", double(s.unconverged_steps));
     f.attr("cycles", double(s.cycles));
+    f.attr("projected", double(s.projected));
     f.attr("worst_error", s.worst_error);
     f.attr("max_overlap", s.max_overlap);
     f.write("stage_marks", s.stage_marks.data(), {s.stage_marks.size()});
@@ -197,6 +198,7 @@ struct CheckpointIO {
     s.total_splits = long(f.attr_num("total_splits"));
     s.unconverged_steps = long(f.attr_num("unconverged_steps"));
     s.cycles = f.has_attr("cycles") ? long(f.attr_num("cycles")) : 0;  // older checkpoints have none
+    s.projected = f.has_attr("projected") ? long(f.attr_num("projected")) : 0;
     s.worst_error = f.attr_num("worst_error");
     s.max_overlap = f.attr_num("max_overlap");
     e.r_min = f.attr_num("r_min");

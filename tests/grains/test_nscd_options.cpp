@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "helpers.hpp"
 #include "kernels/nscd.hpp"
@@ -208,6 +209,58 @@ TEST(FusedSweep, EqualsThePerColourSweepBitForBit) {
       ASSERT_EQ(ha.x[k], hb.x[k]) << k;
     }
   }
+}
+
+// Two disks 5 % of d into each other, at rest, no gravity: the contact solve leaves them
+// so (U_n >= 0 holds already), the projection moves them back to the allowance. The
+// overlap is measured from the poses; the velocities must stay exactly zero (a position
+// shift injects no kinetic energy) and the centre of mass must not move.
+TEST(OverlapProjection, PushesAnOverlapBackToTheAllowanceWithoutVelocity) {
+  const double r = 1e-3, d = 2 * r, allow = 0.002;
+  for (double proj : {0.0, allow}) {
+    auto s = test::settings(0, 0, 0.9, 0.3);
+    s.overlap_projection = proj;
+    Engine e(s);
+    e.build({test::line(0, 0, 1, r), test::line(d - 0.05 * d, 0, 1, r)}, {});
+    const auto st = e.step(1e-4);
+    const auto h = test::read(e);
+    const double o = test::measured_overlap(e);
+    if (proj == 0) {
+      EXPECT_NEAR(o, 0.05 * d, 1e-12 * d);
+      EXPECT_EQ(st.projected, 0);
+      continue;
+    }
+    EXPECT_EQ(st.projected, 1);
+    EXPECT_NEAR(o, allow * d, 1e-9 * d);  // back to the allowance, not beyond
+    EXPECT_NEAR(0.5 * (h.x[0] + h.x[1]), 0.5 * (d - 0.05 * d), 1e-15);
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_EQ(h.vx[k], 0.0);
+      EXPECT_EQ(h.vy[k], 0.0);
+      EXPECT_EQ(h.w[k], 0.0);
+    }
+  }
+}
+
+// The settled pile kicked and solved at a loose tolerance, which leaves overlaps: with
+// the projection the largest overlap, measured from the poses after every step, stays
+// near the allowance; without it, it grows well beyond.
+TEST(OverlapProjection, KeepsAKickedPileNearTheAllowance) {
+  const double allow = 0.002, d = 2e-3;
+  double worst[2] = {0, 0};
+  for (int on = 0; on < 2; ++on) {
+    auto s = pile_settings();
+    s.tol = 1e-5;
+    s.overlap_projection = on ? allow : 0.0;
+    Engine e = settled_pile(s);
+    for (int i = 0; i < 200; ++i) {
+      if (i % 20 == 0) kick(e);
+      e.step(2e-4);
+      if (i >= 5) worst[on] = std::max(worst[on], test::measured_overlap(e));
+    }
+  }
+  std::printf("largest overlap / d: %.3e without, %.3e with the projection\n", worst[0] / d, worst[1] / d);
+  EXPECT_LT(worst[1], 1.5 * allow * d);
+  EXPECT_GT(worst[0], 2 * worst[1]);
 }
 
 }  // namespace
