@@ -2,6 +2,7 @@
 // Exit codes: 0 done, 1 run failed (numerical blow-up, I/O), 2 bad input,
 // 3 interrupted by a signal with a checkpoint written (resume with `talus run`).
 #include "cli.hpp"
+#include "model.hpp"
 
 #include <mpi.h>
 
@@ -121,6 +122,8 @@ int cli_main(int argc, char** argv) {
           if (opt.deck.empty()) throw DeckError(cmd + " needs a deck file");
           Deck deck = load_deck(opt.deck, opt.overrides);
           if (cmd == "check") {
+            if (rank == 0)
+              for (const auto& w : unused_sections(deck)) std::cerr << "talus: warning: " << w << "\n";
             if (rank == 0) std::cout << "deck " << opt.deck << ": ok\n";
           } else {
             rc = run_deck(deck, opt);

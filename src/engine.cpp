@@ -2,6 +2,7 @@
 #include "engine.hpp"
 
 #include "io/fclib.hpp"
+#include "model.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +10,7 @@
 
 namespace talus {
 
-Engine::Engine(const EngineSettings& s) : settings(s) {}
+Engine::Engine(const EngineSettings& s) : settings(s) { ++built().grain_engines; }
 
 void Engine::build(const std::vector<BodySpec>& specs, const std::vector<SegmentSpec>& segs) {
   const int nb = int(specs.size());

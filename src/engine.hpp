@@ -70,6 +70,9 @@ class Engine {
   void set_rotation_frozen(bool frozen);  // all movable bodies
   void set_segment_active(int k, bool active);
   void set_friction(double mu_grain, double mu_wall);  // grain-grain, grain-wall
+  // Rebuilds the engine from the bodies with gone[k] == 0, their state kept (grains that
+  // left the domain); walls keep their active flags; the warm start starts over.
+  void remove_bodies(const std::vector<char>& gone);
   Colouring& colouring() { return nscd_.colouring; }  // its last colouring is checkpointed
   const Colouring& colouring() const { return nscd_.colouring; }
 

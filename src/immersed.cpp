@@ -16,6 +16,7 @@ void check_scene(const Deck& deck) {
   };
   if (deck.text("fluid/case") != "none") bad("fluid/case", "an immersed column needs case 'none'");
   if (deck.text("fluid/mesh/type") != "rectangle") bad("fluid/mesh/type", "an immersed column needs a rectangle tank");
+  if (deck.flag("column/open_end")) bad("column/open_end", "grains leaving the tank are removed in dry columns only");
   if (deck.flag("fluid/steady")) bad("fluid/steady", "an immersed column is time dependent");
   if (deck.num("physics/density") <= deck.num("fluid/density"))
     bad("fluid/density", "must be below physics/density (grains that do not sink make no column)");

@@ -12,6 +12,7 @@
 
 #include "cli.hpp"
 #include "diagnostics.hpp"
+#include "model.hpp"
 #include "simulation.hpp"
 
 namespace talus {
@@ -23,6 +24,58 @@ std::string plot_script() {
   for (std::string p : {std::string(TALUS_SOURCE_DIR) + "/tools/talus_plot.py"})
     if (std::filesystem::exists(p)) return p;
   return "";
+}
+
+// The largest interpenetration measured from the positions, in units of the smallest
+// diameter; past run/overlap_report, where it was, in summary.json and in the log.
+void summarise_overlap(Simulation& sim) {
+  auto& s = sim.out.summary();
+  const double d = sim.engine.disks.n > 0 ? 2 * sim.engine.r_min : 0.0;
+  const double rel = d > 0 ? sim.max_overlap / d : 0.0, limit = sim.deck.num("run/overlap_report");
+  const bool exceeded = limit > 0 && rel > limit;
+  s.set("overlap.max", sim.max_overlap);
+  s.set("overlap.max_over_d", rel);
+  s.set("overlap.report_over_d", limit);
+  s.set("overlap.exceeded", exceeded ? 1.0 : 0.0);
+  if (!exceeded) return;
+  const auto& at = sim.overlap_at;
+  s.set("overlap.time", at.time);
+  s.set("overlap.step", double(at.step));
+  s.set("overlap.grain_a", double(at.a));
+  s.set("overlap.grain_b", double(at.b));
+  s.set_array("overlap.position", {at.x, at.y});
+  std::ostringstream os;
+  os.precision(4);
+  os << "warning: interpenetration above run/overlap_report: the largest overlap measured from the positions is "
+     << sim.max_overlap << " m = " << rel << " d (report above " << limit << " d), at t = " << at.time << " s (step "
+     << at.step << "), between " << (at.a < 0 ? std::string("a wall") : "grain " + std::to_string(at.a))
+     << " and grain " << at.b << " at (" << at.x << ", " << at.y << ") m";
+  sim.out.log(os.str());
+}
+
+// The energy balance from the reference on; E_d below -1e-6 E_p(0) (energy injected by the
+// scheme) is reported with its time, in summary.json and in the log.
+void summarise_energy(Simulation& sim) {
+  if (!sim.has_e0) return;
+  auto& s = sim.out.summary();
+  const double rel = sim.ep0 != 0 ? sim.ed_min / std::fabs(sim.ep0) : 0.0;
+  s.set("energy.E0", sim.e0);
+  s.set("energy.Ep0", sim.ep0);
+  s.set("energy.Ed_final", sim.ed_last);
+  s.set("energy.Ed_min", sim.ed_min);
+  s.set("energy.Ed_min_over_Ep0", rel);
+  s.set("energy.M0", sim.m0);
+  // Mass kept or removed, against the mass at the reference (0 when nothing is lost).
+  s.set("removal.mass_balance", sim.m0 > 0 ? (energies(sim.engine).mass + sim.removed_mass) / sim.m0 - 1 : 0.0);
+  const bool injected = rel < -1e-6;
+  s.set("energy.injected", injected ? 1.0 : 0.0);
+  if (!injected) return;
+  s.set("energy.Ed_min_time", sim.ed_min_time);
+  std::ostringstream os;
+  os.precision(4);
+  os << "warning: energy injected: the dissipated energy E_d fell to " << sim.ed_min << " J/m = " << rel
+     << " E_p(0) at t = " << sim.ed_min_time << " s (below -1e-6 E_p(0))";
+  sim.out.log(os.str());
 }
 
 void summarise_engine(Simulation& sim) {
@@ -52,6 +105,12 @@ void summarise_engine(Simulation& sim) {
   auto e = energies(sim.engine);
   s.set("final.ep", e.ep);
   s.set("final.ek", e.ek());
+  s.set("final.mass", e.mass);
+  summarise_overlap(sim);
+  summarise_energy(sim);
+  s.set("removal.grains", double(sim.removed));
+  s.set("removal.mass", sim.removed_mass);
+  s.set("removal.energy", sim.removed_energy);
   s.set("state_hash", state_hash(sim.engine));
 }
 
@@ -84,6 +143,10 @@ int run_deck(const Deck& deck, const RunOptions& opt) {
   std::istringstream banner(version_text());
   for (std::string line; std::getline(banner, line);) out.log(line);
   out.log("deck: " + deck.file + "  output: " + dir);
+  for (const auto& w : unused_sections(deck)) {
+    out.log("warning: " + w);
+    if (rank == 0 && opt.quiet) std::cerr << "talus: warning: " << w << "\n";  // seen even when quiet
+  }
   install_signal_handlers();
   auto t0 = std::chrono::steady_clock::now();
   int rc = 0;
@@ -107,6 +170,7 @@ int run_deck(const Deck& deck, const RunOptions& opt) {
     summarise_engine(sim);
     if (rc == 3) out.summary().set("status", "interrupted");
   }
+  report_built(out);
   double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.summary().set("wall_seconds", wall);
   if (!out.summary().has("status")) out.summary().set("status", "done");

@@ -42,9 +42,14 @@ int run_bodies(Simulation& sim, bool restart) {
     segs.push_back({a[0], a[1], b[0], b[1], 1, t >= 0});
     remove_at.push_back(t);
   }
-  if (specs.empty()) throw DeckError("deck " + deck.file + ": key 'scene/bodies': a bodies scene needs at least one body");
+  // Walls alone make an empty scene (0 grains): it runs to its end with nothing to solve.
+  if (specs.empty() && segs.empty())
+    throw DeckError("deck " + deck.file + ": key 'scene/bodies': a bodies scene needs at least one body or wall");
   sim.engine.build(specs, segs);
-  if (!(restart && sim.restore())) sim.start();
+  if (!(restart && sim.restore())) {
+    sim.energy_reference();
+    sim.start();
+  }
   const double end = deck.num("run/end_time");
   // Advance piecewise so walls disappear exactly at their removal time.
   while (sim.time < end - 0.5 * sim.dt) {

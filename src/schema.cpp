@@ -25,6 +25,10 @@ void register_run_schema(Schema& s) {
   s.num("run/max_overlap", 0.5,
         "an interpenetration deeper than this fraction of the smallest disk diameter, measured from the "
         "positions, stops the run as a blow-up, exit 1 (0: no limit)", 0.0, 1e6);
+  s.num("run/overlap_report", 0.01,
+        "an interpenetration deeper than this fraction of the smallest disk diameter, measured from the "
+        "positions, is reported at the end: a warning naming the step, the time and the contact, and "
+        "summary overlap.* (0: never)", 0.0, 1e6);
   s.num("run/max_wall_time", 0.0, "stop with a checkpoint after this many wall seconds, 0 for no limit",
         0.0, 1e9);
 }
@@ -121,6 +125,10 @@ void register_grain_schema(Schema& s) {
   s.num("column/theta0", 0.0, "main initial orientation for 'oriented' (degrees)", -90.0, 90.0);
   s.num("column/theta_spread", 0.0, "uniform spread around theta0 (degrees)", 0.0, 180.0);
   s.num("column/floor_length", 0.0, "floor length to the right of the gate, 0 for automatic (m)", 0.0, 1e3);
+  s.flag("column/open_end", false,
+         "no wall at the floor's far end after the release: grains that run off it fall and are removed once "
+         "their centre is two grain lengths below the floor (summary removal.*: count, mass, energy kept in "
+         "the balance); dry columns only");
   s.num("column/preparation_friction", 0.0,
         "grain-grain and grain-wall friction while the sample is made (deposit and settling); 0 packs "
         "densely (porosity ~0.24, as the paper's samples); the collapse uses physics/friction_*",

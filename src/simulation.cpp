@@ -65,7 +65,7 @@ Simulation::Simulation(const Deck& d, Output& o)
       max_grain_speed_(d.num("run/max_grain_speed")), max_overlap_(d.num("run/max_overlap")) {
   wall_start_ = wall_last_progress_ = wall_now();
   base_columns_ = {"time",     "step",   "stage",   "ep",          "ekx",     "eky",     "ekr",
-                   "iterations", "error", "contacts", "colours", "penetration", "substeps", "overlap", "splits", "unconverged"};
+                   "iterations", "error", "contacts", "colours", "penetration", "substeps", "overlap", "splits", "unconverged", "ed"};
 }
 
 void Simulation::start() {
@@ -96,7 +96,13 @@ void Simulation::write_series_row() {
                         double(last.substeps),
                         last.max_overlap,
                         double(last.splits),
-                        double(last.unconverged)};
+                        double(last.unconverged),
+                        dissipated()};
+  ed_last = r.back();
+  if (has_e0 && ed_last < ed_min) {
+    ed_min = ed_last;
+    ed_min_time = time;
+  }
   if (extra_values) {
     auto x = extra_values();
     r.insert(r.end(), x.begin(), x.end());
@@ -109,6 +115,23 @@ void Simulation::write_series_row() {
     out.series() = s;
   }
   out.series().row(r);
+}
+
+double Simulation::dissipated() const {
+  if (!has_e0) return 0;
+  auto e = energies(engine);
+  return e0 - (ep_scale * e.ep + e.ek() + (extra_energy ? extra_energy() : 0.0)) - removed_energy;
+}
+
+void Simulation::energy_reference() {
+  auto e = energies(engine);
+  ep0 = ep_scale * e.ep;
+  e0 = ep0 + e.ek() + (extra_energy ? extra_energy() : 0.0);
+  m0 = e.mass;
+  has_e0 = true;
+  ed_min = 0;
+  removed = 0;
+  removed_mass = removed_energy = 0;
 }
 
 // The largest value of score(k) over [0, n).
@@ -128,6 +151,27 @@ static int first_at(int n, double top, Score score) {
   Kokkos::parallel_reduce("Simulation::first_at", range_t(0, n),
                           KOKKOS_LAMBDA(int k, int& i) { if (score(k) == top && k < i) i = k; },
                           Kokkos::Min<int>(at));
+  return at;
+}
+
+Simulation::OverlapAt Simulation::deepest_contact() const {
+  OverlapAt at;
+  auto gap = engine.contacts.gap;
+  auto depth = KOKKOS_LAMBDA(int k) { return -gap(k); };
+  const double o = largest(engine.contacts.n, depth);
+  const int c = first_at(engine.contacts.n, o, depth);
+  if (c >= engine.contacts.n || o <= 0) return at;
+  auto H = Kokkos::HostSpace();
+  auto cb = Kokkos::create_mirror_view_and_copy(H, Kokkos::subview(engine.contacts.body, c, Kokkos::ALL));
+  auto arm = Kokkos::create_mirror_view_and_copy(H, Kokkos::subview(engine.contacts.arm_b, c, Kokkos::ALL));
+  auto qb = Kokkos::create_mirror_view_and_copy(H, Kokkos::subview(engine.bodies.q, cb(1), Kokkos::ALL));
+  at.depth = o;
+  at.a = cb(0);
+  at.b = cb(1);
+  at.x = qb(0) + arm(0);
+  at.y = qb(1) + arm(1);
+  at.time = time;
+  at.step = step;
   return at;
 }
 
@@ -164,15 +208,11 @@ void Simulation::check_state() {
   } else if (omax > 0 && last.max_overlap > omax) {
     os << "interpenetration " << last.max_overlap << " m (" << last.max_overlap / (2 * engine.r_min)
        << " of the smallest disk diameter) above run/max_overlap";
-    auto gap = engine.contacts.gap;
-    auto depth = KOKKOS_LAMBDA(int k) { return -gap(k); };
-    const double o = largest(engine.contacts.n, depth);
-    const int c = first_at(engine.contacts.n, o, depth);
-    if (c < engine.contacts.n && o > 0) {
-      auto cb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(engine.contacts.body, c, Kokkos::ALL));
-      os << "; deepest contact of the last sub-step: " << o << " m, between "
-         << (cb(0) < 0 ? std::string("a wall") : "grain " + std::to_string(cb(0))) << " and ";
-      where(cb(1));
+    const OverlapAt c = deepest_contact();
+    if (c.depth > 0) {
+      os << "; deepest contact of the last sub-step: " << c.depth << " m, between "
+         << (c.a < 0 ? std::string("a wall") : "grain " + std::to_string(c.a)) << " and ";
+      where(c.b);
     }
   }
   std::ostringstream msg;
@@ -221,11 +261,15 @@ Simulation::Result Simulation::advance(double t_end, const std::function<bool()>
     unconverged_steps += last.unconverged;
     cycles += last.cycles;
     worst_error = std::max(worst_error, last.worst_error);
-    max_overlap = std::max(max_overlap, last.max_overlap);
+    if (last.max_overlap > max_overlap) {  // a new deepest overlap: where (a few times per run)
+      max_overlap = last.max_overlap;
+      overlap_at = deepest_contact();
+    }
     max_penetration = std::max(max_penetration, last.nscd.penetration);
     max_contacts = std::max(max_contacts, last.nscd.contacts);
     last_error = last.nscd.error;
     check_state();
+    if (after_step) after_step();
     if (step % every == 0) {
       write_series_row();
       if (done && done()) return Result::Condition;

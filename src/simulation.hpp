@@ -38,6 +38,7 @@ class Simulation {
   // ranks: a fluid snapshot is collective).
   std::function<void()> before_step;
   std::function<void()> on_snapshot;
+  std::function<void()> after_step;  // after every step and its blow-up check (removal)
   bool checkpoints = true;  // false: neither periodic nor interrupt checkpoints
 
   // Extra series columns (stages add front, height, fabric).
@@ -66,6 +67,25 @@ class Simulation {
   long cycles = 0;             // solves stopped in a cycle
   double worst_error = 0;      // their largest error (m)
   double max_overlap = 0;      // largest overlap measured from positions (m)
+  // Where it was: the deepest contact of the sub-step that set it (body a -1: a wall).
+  struct OverlapAt {
+    double depth = 0, time = 0, x = 0, y = 0;
+    long step = 0;
+    int a = -1, b = -1;
+  } overlap_at;
+
+  // Energy balance from energy_reference() on: E_d = E_0 - (ep_scale E_p + E_k +
+  // extra_energy()) - removed_energy, the energy dissipated; its lowest value at the
+  // series rows is kept (a scheme that injects energy drives it below 0).
+  void energy_reference();
+  double dissipated() const;
+  std::function<double()> extra_energy;  // the fluid's kinetic energy (immersed columns)
+  double ep_scale = 1;                   // g*/g: buoyancy folded into E_p (immersed)
+  bool has_e0 = false;
+  double e0 = 0, ep0 = 0, m0 = 0, ed_min = 0, ed_last = 0;  // ed_last: at the last series row
+  double ed_min_time = 0;
+  long removed = 0;                      // grains removed from the domain, their mass
+  double removed_mass = 0, removed_energy = 0;  // and their E_p + E_k when removed
   double stepping_seconds = 0; // wall time inside advance() in this invocation
   long steps_run = 0;          // steps of this invocation
   StepStats last;
@@ -73,6 +93,7 @@ class Simulation {
  private:
   void progress(double t_end);
   void check_state();  // BlowUp when the last step is not sound
+  OverlapAt deepest_contact() const;  // of the last sub-step
   double max_grain_speed_, max_overlap_;  // its limits (run/), read once
   int snapshot_index_ = 0;
   double next_snapshot_ = 0;

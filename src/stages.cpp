@@ -214,6 +214,8 @@ int run_column(Simulation& sim, bool restart) {
     ~ClearHooks() {
       s.before_step = nullptr;
       s.on_snapshot = nullptr;
+      s.after_step = nullptr;
+      s.extra_energy = nullptr;
       s.extra_values = nullptr;
       s.checkpoints = true;
     }
@@ -361,6 +363,7 @@ int run_column(Simulation& sim, bool restart) {
     sim.dt = collapse_dt;
     sim.engine.set_friction(sim.engine.settings.mu_grain, sim.engine.settings.mu_wall);
     sim.engine.set_segment_active(2, false);  // release: remove the right wall
+    if (deck.flag("column/open_end")) sim.engine.set_segment_active(3, false);  // and the far one
     sim.stage = kCollapse;
     sim.stage_marks[1] = sim.time;
     sim.stage_marks[0] = sim.time;
@@ -373,6 +376,13 @@ int run_column(Simulation& sim, bool restart) {
       sim.checkpoints = false;
       out.log("immersed: no checkpoints during the collapse (the fluid state is not saved)");
     }
+    // The energy balance starts at the release; in water E_p feels g* (buoyancy) and the
+    // fluid's kinetic energy counts.
+    if (fluid) {
+      sim.ep_scale = (deck.num("physics/density") - fluid->density()) / deck.num("physics/density");
+      sim.extra_energy = [&]() { return fluid->kinetic_energy(); };
+    }
+    sim.energy_reference();
     out.log("release at t = " + std::to_string(sim.time) + " s: " + std::to_string(s0.bx.size()) +
             " grains, H0 = " + std::to_string(H0) + " m, porosity " + std::to_string(sim.stage_marks[3]));
     sim.start();
@@ -397,6 +407,8 @@ int run_column(Simulation& sim, bool restart) {
   x_release = ref.bx;
   y_release = ref.by;
   sim.stage_name = "collapse";
+  if (deck.flag("column/open_end"))
+    sim.after_step = [&]() { remove_fallen(sim, -2 * col.mean_length, x_release, y_release); };
   const double rest_ke = deck.num("column/rest_ke");
   auto at_rest = [&]() { return sim.time - t_release > tau && relative_ke(sim.engine, d) < rest_ke; };
   auto r = sim.advance(t_release + deck.num("column/max_time"), at_rest);
@@ -448,7 +460,7 @@ int run_column(Simulation& sim, bool restart) {
   sm.set("column.tau", tau);
   sm.set("column.mean_grain_length", col.mean_length);
   sm.set("sample.porosity", sim.stage_marks[3]);
-  sm.set("sample.grains", double(fin.bx.size()));
+  sm.set("sample.grains", double(fin.bx.size() + sim.removed));
   sm.set("collapse.t_release", t_release);
   sm.set("collapse.Lf", Lf);
   sm.set("collapse.runout", (Lf - col.L0) / col.L0);

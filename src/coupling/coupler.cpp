@@ -5,10 +5,12 @@
 #include <stdexcept>
 
 #include "fluid/fluid_solver.hpp"
+#include "model.hpp"
 
 namespace talus {
 
 Coupler::Coupler(const fluid::Mesh& mesh, const CouplingParams& p) : params(p) {
+  ++built().couplers;
   const int nn = int(mesh.num_nodes()), nt = int(mesh.num_triangles());
   if (nn == 0 || nt == 0) throw std::invalid_argument("Coupler: empty mesh");
   if (!(p.phi_min > 0 && p.phi_min <= 1))

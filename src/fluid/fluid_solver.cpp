@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "model.hpp"
+
 namespace talus::fluid {
 
 void kovasznay_exact(double re, double x, double y, double* vp) {
@@ -27,6 +29,7 @@ FluidSolver::FluidSolver(const FluidConfig& cfg, MPI_Comm comm)
 
 FluidSolver::FluidSolver(const FluidConfig& cfg, Mesh mesh, MPI_Comm comm)
     : cfg_(cfg), comm_(comm), mesh_(std::move(mesh)) {
+  ++built().fluid_solvers;
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &nranks_);
   if (static_cast<int>(mesh_.owned_begin.size()) != nranks_ + 1) partition_mesh(mesh_, nranks_);

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "model.hpp"
+
 namespace talus::fluid {
 
 int Mesh::group(const std::string& name) const {
@@ -257,6 +259,7 @@ void bcast_vector(std::vector<T>& v, MPI_Datatype type, MPI_Comm comm) {
 }  // namespace
 
 Mesh build_mesh(const MeshSpec& spec, MPI_Comm comm) {
+  ++built().meshes;
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);

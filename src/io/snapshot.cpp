@@ -143,6 +143,14 @@ struct CheckpointIO {
     f.attr("cycles", double(s.cycles));
     f.attr("worst_error", s.worst_error);
     f.attr("max_overlap", s.max_overlap);
+    // The overlap's place and the energy balance (older checkpoints have none).
+    const auto& at = s.overlap_at;
+    for (auto [name, v] : {std::pair<const char*, double>{"overlap_depth", at.depth}, {"overlap_time", at.time},
+                           {"overlap_x", at.x}, {"overlap_y", at.y}, {"overlap_step", double(at.step)},
+                           {"overlap_a", double(at.a)}, {"overlap_b", double(at.b)}, {"has_e0", double(s.has_e0)},
+                           {"e0", s.e0}, {"ep0", s.ep0}, {"m0", s.m0}, {"ed_min", s.ed_min}, {"ed_min_time", s.ed_min_time}, {"removed", double(s.removed)},
+                           {"removed_mass", s.removed_mass}, {"removed_energy", s.removed_energy}})
+      f.attr(name, v);
     f.write("stage_marks", s.stage_marks.data(), {s.stage_marks.size()});
     f.group("bodies");
     f.group("disks");
@@ -199,6 +207,24 @@ struct CheckpointIO {
     s.cycles = f.has_attr("cycles") ? long(f.attr_num("cycles")) : 0;  // older checkpoints have none
     s.worst_error = f.attr_num("worst_error");
     s.max_overlap = f.attr_num("max_overlap");
+    auto opt = [&](const char* name, double def) { return f.has_attr(name) ? f.attr_num(name) : def; };
+    auto& at = s.overlap_at;
+    at.depth = opt("overlap_depth", 0);
+    at.time = opt("overlap_time", 0);
+    at.x = opt("overlap_x", 0);
+    at.y = opt("overlap_y", 0);
+    at.step = long(opt("overlap_step", 0));
+    at.a = int(opt("overlap_a", -1));
+    at.b = int(opt("overlap_b", -1));
+    s.has_e0 = opt("has_e0", 0) != 0;
+    s.e0 = opt("e0", 0);
+    s.ep0 = opt("ep0", 0);
+    s.m0 = opt("m0", 0);
+    s.ed_min = opt("ed_min", 0);
+    s.ed_min_time = opt("ed_min_time", 0);
+    s.removed = long(opt("removed", 0));
+    s.removed_mass = opt("removed_mass", 0);
+    s.removed_energy = opt("removed_energy", 0);
     e.r_min = f.attr_num("r_min");
     auto marks = f.dims("stage_marks");
     s.stage_marks.assign(marks[0], 0.0);
