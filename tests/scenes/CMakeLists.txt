@@ -1,0 +1,29 @@
+# Each scene models only what it needs (docs/scenes.md): summary.json's model.* counts
+# what the builders made; a section the scene does not read is named in a warning.
+function(talus_scene_model name deck)
+  cmake_parse_arguments(T "" "" "SETS;CHECKS" ${ARGN})
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DDECK=${deck}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/${name} "-DSETS=${T_SETS}" "-DCHECKS=${T_CHECKS}"
+                   -P ${CMAKE_SOURCE_DIR}/tests/check_summary.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV};OMP_NUM_THREADS=1")
+endfunction()
+set(XD ${CMAKE_SOURCE_DIR}/tests/extremes)
+
+# A dry column builds a grain engine and no mesh, fluid solver or coupler.
+talus_scene_model(scene_dry_builds_no_fluid ${XD}/column.yaml SETS column/max_time=0.01
+                  CHECKS model.grain_engines:1:1 model.meshes:0:0 model.fluid_solvers:0:0 model.couplers:0:0)
+# A fluid-only case builds its mesh and solver, no grain engine and no coupler.
+talus_scene_model(scene_fluid_builds_no_grains ${CMAKE_SOURCE_DIR}/inputs/fluid_rest.yaml
+                  CHECKS model.grain_engines:0:0 model.meshes:1:1 model.fluid_solvers:1:1 model.couplers:0:0)
+# An immersed column builds all four, once each.
+talus_scene_model(scene_immersed_builds_all ${XD}/immersed.yaml SETS column/max_time=0.01
+                  CHECKS model.grain_engines:1:1 model.meshes:1:1 model.fluid_solvers:1:1 model.couplers:1:1)
+
+# Sections the scene does not read: a warning each, from `talus check` and in a run's log.
+talus_deck_test(scene_unused_sections_warned ARGS check;${CMAKE_CURRENT_SOURCE_DIR}/bodies_with_unused.yaml EXPECT_RC 0
+                REGEX "warning: deck [^ ]*bodies_with_unused.yaml: section 'column' is not used by a 'bodies' scene \\(ignored\\).*warning: deck [^ ]*: section 'fluid' is not used by a 'bodies' scene"
+                LABELS unit)
+talus_deck_test(scene_unused_section_logged
+                ARGS run;${CMAKE_SOURCE_DIR}/inputs/fluid_rest.yaml;--out;@OUT@;--set;nscd/dt=1e-3 EXPECT_RC 0
+                REGEX "warning: deck [^ ]*fluid_rest.yaml: section 'nscd' is not used by a 'fluid' scene" LABELS unit)
