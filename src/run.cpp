@@ -26,14 +26,15 @@ std::string plot_script() {
   return "";
 }
 
-// The largest interpenetration measured from the positions, in units of the smallest
-// diameter; past run/overlap_report, where it was, in summary.json and in the log.
+// The largest interpenetration measured from the positions since the energy reference
+// (the release of a column), in units of the smallest diameter; past run/overlap_report,
+// where it was, in summary.json and in the log.
 void summarise_overlap(Simulation& sim) {
   auto& s = sim.out.summary();
   const double d = sim.engine.disks.n > 0 ? 2 * sim.engine.r_min : 0.0;
-  const double rel = d > 0 ? sim.max_overlap / d : 0.0, limit = sim.deck.num("run/overlap_report");
+  const double rel = d > 0 ? sim.overlap_since / d : 0.0, limit = sim.deck.num("run/overlap_report");
   const bool exceeded = limit > 0 && rel > limit;
-  s.set("overlap.max", sim.max_overlap);
+  s.set("overlap.max", sim.overlap_since);
   s.set("overlap.max_over_d", rel);
   s.set("overlap.report_over_d", limit);
   s.set("overlap.exceeded", exceeded ? 1.0 : 0.0);
@@ -47,7 +48,7 @@ void summarise_overlap(Simulation& sim) {
   std::ostringstream os;
   os.precision(4);
   os << "warning: interpenetration above run/overlap_report: the largest overlap measured from the positions is "
-     << sim.max_overlap << " m = " << rel << " d (report above " << limit << " d), at t = " << at.time << " s (step "
+     << sim.overlap_since << " m = " << rel << " d (report above " << limit << " d), at t = " << at.time << " s (step "
      << at.step << "), between " << (at.a < 0 ? std::string("a wall") : "grain " + std::to_string(at.a))
      << " and grain " << at.b << " at (" << at.x << ", " << at.y << ") m";
   sim.out.log(os.str());

@@ -132,6 +132,8 @@ void Simulation::energy_reference() {
   ed_min = 0;
   removed = 0;
   removed_mass = removed_energy = 0;
+  overlap_since = 0;
+  overlap_at = OverlapAt();
 }
 
 // The largest value of score(k) over [0, n).
@@ -261,8 +263,9 @@ Simulation::Result Simulation::advance(double t_end, const std::function<bool()>
     unconverged_steps += last.unconverged;
     cycles += last.cycles;
     worst_error = std::max(worst_error, last.worst_error);
-    if (last.max_overlap > max_overlap) {  // a new deepest overlap: where (a few times per run)
-      max_overlap = last.max_overlap;
+    max_overlap = std::max(max_overlap, last.max_overlap);
+    if (last.max_overlap > overlap_since) {  // a new deepest overlap: where (a few times per run)
+      overlap_since = last.max_overlap;
       overlap_at = deepest_contact();
     }
     max_penetration = std::max(max_penetration, last.nscd.penetration);

@@ -67,14 +67,17 @@ class Simulation {
   long cycles = 0;             // solves stopped in a cycle
   double worst_error = 0;      // their largest error (m)
   double max_overlap = 0;      // largest overlap measured from positions (m)
-  // Where it was: the deepest contact of the sub-step that set it (body a -1: a wall).
+  // The largest since energy_reference() (the release of a column: the preparation's
+  // artificial disks are not the grains) and where it was: the deepest contact of the
+  // sub-step that set it (body a -1: a wall).
+  double overlap_since = 0;
   struct OverlapAt {
     double depth = 0, time = 0, x = 0, y = 0;
     long step = 0;
     int a = -1, b = -1;
   } overlap_at;
 
-  // Energy balance from energy_reference() on: E_d = E_0 - (ep_scale E_p + E_k +
+  // Energy balance (and the overlap report) from energy_reference() on: E_d = E_0 - (ep_scale E_p + E_k +
   // extra_energy()) - removed_energy, the energy dissipated; its lowest value at the
   // series rows is kept (a scheme that injects energy drives it below 0).
   void energy_reference();

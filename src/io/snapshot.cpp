@@ -145,7 +145,7 @@ struct CheckpointIO {
     f.attr("max_overlap", s.max_overlap);
     // The overlap's place and the energy balance (older checkpoints have none).
     const auto& at = s.overlap_at;
-    for (auto [name, v] : {std::pair<const char*, double>{"overlap_depth", at.depth}, {"overlap_time", at.time},
+    for (auto [name, v] : {std::pair<const char*, double>{"overlap_since", s.overlap_since}, {"overlap_depth", at.depth}, {"overlap_time", at.time},
                            {"overlap_x", at.x}, {"overlap_y", at.y}, {"overlap_step", double(at.step)},
                            {"overlap_a", double(at.a)}, {"overlap_b", double(at.b)}, {"has_e0", double(s.has_e0)},
                            {"e0", s.e0}, {"ep0", s.ep0}, {"m0", s.m0}, {"ed_min", s.ed_min}, {"ed_min_time", s.ed_min_time}, {"removed", double(s.removed)},
@@ -209,6 +209,7 @@ struct CheckpointIO {
     s.max_overlap = f.attr_num("max_overlap");
     auto opt = [&](const char* name, double def) { return f.has_attr(name) ? f.attr_num(name) : def; };
     auto& at = s.overlap_at;
+    s.overlap_since = opt("overlap_since", s.max_overlap);
     at.depth = opt("overlap_depth", 0);
     at.time = opt("overlap_time", 0);
     at.x = opt("overlap_x", 0);
