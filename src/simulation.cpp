@@ -97,7 +97,7 @@ void Simulation::write_series_row() {
                         last.max_overlap,
                         double(last.splits),
                         double(last.unconverged),
-                        dissipated()};
+                        dissipated(e)};
   ed_last = r.back();
   if (has_e0 && ed_last < ed_min) {
     ed_min = ed_last;
@@ -117,9 +117,8 @@ void Simulation::write_series_row() {
   out.series().row(r);
 }
 
-double Simulation::dissipated() const {
+double Simulation::dissipated(const Energies& e) const {
   if (!has_e0) return 0;
-  auto e = energies(engine);
   return e0 - (ep_scale * e.ep + e.ek() + (extra_energy ? extra_energy() : 0.0)) - removed_energy;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "deck.hpp"
+#include "diagnostics.hpp"
 #include "engine.hpp"
 #include "io/output.hpp"
 
@@ -81,7 +82,7 @@ class Simulation {
   // extra_energy()) - removed_energy, the energy dissipated; its lowest value at the
   // series rows is kept (a scheme that injects energy drives it below 0).
   void energy_reference();
-  double dissipated() const;
+  double dissipated(const Energies& e) const;  // from energies(engine)
   std::function<double()> extra_energy;  // the fluid's kinetic energy (immersed columns)
   double ep_scale = 1;                   // g*/g: buoyancy folded into E_p (immersed)
   bool has_e0 = false;
