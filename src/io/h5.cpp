@@ -44,9 +44,11 @@ void read_any(hid_t f, const std::string& name, hid_t type, void* data) {
 void File::write(const std::string& n, const double* d, std::vector<hsize_t> dims) { write_any(id_, n, H5T_NATIVE_DOUBLE, d, dims); }
 void File::write(const std::string& n, const int* d, std::vector<hsize_t> dims) { write_any(id_, n, H5T_NATIVE_INT, d, dims); }
 void File::write(const std::string& n, const long long* d, std::vector<hsize_t> dims) { write_any(id_, n, H5T_NATIVE_LLONG, d, dims); }
+void File::write(const std::string& n, const char* d, std::vector<hsize_t> dims) { write_any(id_, n, H5T_NATIVE_CHAR, d, dims); }
 void File::read(const std::string& n, double* d) const { read_any(id_, n, H5T_NATIVE_DOUBLE, d); }
 void File::read(const std::string& n, int* d) const { read_any(id_, n, H5T_NATIVE_INT, d); }
 void File::read(const std::string& n, long long* d) const { read_any(id_, n, H5T_NATIVE_LLONG, d); }
+void File::read(const std::string& n, char* d) const { read_any(id_, n, H5T_NATIVE_CHAR, d); }
 
 std::vector<hsize_t> File::dims(const std::string& name) const {
   hid_t set = H5Dopen2(id_, name.c_str(), H5P_DEFAULT);
@@ -63,7 +65,7 @@ std::vector<hsize_t> File::dims(const std::string& name) const {
 void File::attr(const std::string& name, double v) {
   hid_t space = H5Screate(H5S_SCALAR);
   hid_t a = H5Acreate2(id_, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(a, H5T_NATIVE_DOUBLE, &v);
+  if (a < 0 || H5Awrite(a, H5T_NATIVE_DOUBLE, &v) < 0) throw std::runtime_error("HDF5: cannot write attribute " + name);
   H5Aclose(a);
   H5Sclose(space);
 }
@@ -72,7 +74,8 @@ void File::attr(const std::string& name, const std::string& v) {
   H5Tset_size(type, v.size() + 1);
   hid_t space = H5Screate(H5S_SCALAR);
   hid_t a = H5Acreate2(id_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(a, type, v.c_str());
+  // HDF5 caps an attribute at 64 KiB: long texts go into datasets (write(name, const char*, ...)).
+  if (a < 0 || H5Awrite(a, type, v.c_str()) < 0) throw std::runtime_error("HDF5: cannot write attribute " + name);
   H5Aclose(a);
   H5Sclose(space);
   H5Tclose(type);

@@ -23,10 +23,12 @@ class File {
   void write(const std::string& name, const double* data, std::vector<hsize_t> dims);
   void write(const std::string& name, const int* data, std::vector<hsize_t> dims);
   void write(const std::string& name, const long long* data, std::vector<hsize_t> dims);
+  void write(const std::string& name, const char* data, std::vector<hsize_t> dims);  // text of any length
   std::vector<hsize_t> dims(const std::string& name) const;
   void read(const std::string& name, double* data) const;
   void read(const std::string& name, int* data) const;
   void read(const std::string& name, long long* data) const;
+  void read(const std::string& name, char* data) const;
 
   void attr(const std::string& name, double v);
   void attr(const std::string& name, const std::string& v);

@@ -78,8 +78,24 @@ std::string Series::csv() const {
   return os.str();
 }
 
+// A run killed inside a write leaves its temporary (NAME.tmp, NAME.tmp.PID): never a result,
+// so the next run into the folder removes them.
+static void remove_temporaries(const std::filesystem::path& dir) {
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string n = e.path().filename().string();
+    const auto k = n.rfind(".tmp");
+    if (k != std::string::npos && e.is_regular_file(ec) &&
+        n.find_first_not_of("0123456789", k + 4 + (n.size() > k + 4 && n[k + 4] == '.')) == std::string::npos)
+      std::filesystem::remove(e.path(), ec);
+  }
+}
+
 Output::Output(const std::string& dir, bool rank0, bool quiet) : dir_(dir), rank0_(rank0), quiet_(quiet) {
-  if (rank0_) std::filesystem::create_directories(dir_);
+  if (!rank0_) return;
+  std::filesystem::create_directories(dir_);
+  remove_temporaries(dir_);
+  remove_temporaries(std::filesystem::path(dir_) / "snapshots");
 }
 void Output::log(const std::string& line) {
   log_ += line + "\n";

@@ -132,7 +132,7 @@ struct CheckpointIO {
     f.attr("warm_n", double(e.warm.n));
     f.attr("warm_dt", e.warm.dt);
     f.attr("r_min", e.r_min);
-    f.attr("xdmf", s.xdmf_);
+    f.write("xdmf", s.xdmf_.data(), {s.xdmf_.size()});  // a dataset: it outgrows an attribute's 64 KiB
     f.attr("total_iterations", double(s.total_iterations));
     f.attr("total_steps_solved", double(s.total_steps_solved));
     f.attr("max_penetration", s.max_penetration);
@@ -203,7 +203,10 @@ struct CheckpointIO {
     auto marks = f.dims("stage_marks");
     s.stage_marks.assign(marks[0], 0.0);
     if (marks[0]) f.read("stage_marks", s.stage_marks.data());
-    {
+    if (f.exists("xdmf")) {
+      s.xdmf_.assign(f.dims("xdmf")[0], '\0');
+      if (!s.xdmf_.empty()) f.read("xdmf", s.xdmf_.data());
+    } else {  // checkpoints written before held it as an attribute
       hid_t a = H5Aopen(f.id(), "xdmf", H5P_DEFAULT);
       hid_t t = H5Aget_type(a);
       std::string buf(H5Tget_size(t), '\0');
