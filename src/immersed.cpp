@@ -4,12 +4,14 @@
 #include <cmath>
 
 #include "fluid/fluid_config.hpp"
+#include "fluid/linear_solver.hpp"
 #include "run.hpp"
 
 namespace talus {
 
 // An immersed column: the tank holds the column and its floor, one fluid step per k grain steps.
 void check_scene(const Deck& deck) {
+  if (deck.has("fluid")) fluid::check_fluid(deck);
   if (deck.text("scene/kind") != "column" || !deck.has("fluid")) return;
   auto bad = [&](const std::string& key, const std::string& why) {
     throw DeckError("deck " + deck.file + ": " + key + ": " + why);

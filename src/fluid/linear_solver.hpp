@@ -10,6 +10,10 @@
 #include "fluid/fluid_config.hpp"
 #include "fluid/fluid_types.hpp"
 
+namespace talus {
+struct Deck;
+}
+
 namespace talus::fluid {
 
 struct SolveStats {
@@ -19,6 +23,11 @@ struct SolveStats {
   double setup_seconds = 0;
   double solve_seconds = 0;
 };
+
+// Throws DeckError for a fluid section a run would fail on: sizes at 0, an unreadable mesh
+// file, fluid/krylov, fluid/belos or fluid/ifpack2 that Belos or Ifpack2 refuse
+// (src/fluid/solver_check.cpp); called when a deck is loaded.
+void check_fluid(const Deck& deck);
 
 class LinearSolver {
  public:

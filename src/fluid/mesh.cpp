@@ -289,4 +289,23 @@ Mesh build_mesh(const MeshSpec& spec, MPI_Comm comm) {
   return m;
 }
 
+std::string mesh_file_error(const std::string& file) {
+  if (!std::filesystem::is_regular_file(file)) return "no such file";
+  std::string why;
+  gmsh::initialize();
+  gmsh::option::setNumber("General.Terminal", 0);
+  try {
+    gmsh::open(file);
+    std::vector<int> types;
+    gmsh::model::mesh::getElementTypes(types, 2);
+    if (types.empty()) why = "no 2-d elements in it";
+  } catch (const std::string& e) {  // gmsh 4.8 throws strings
+    why = e;
+  } catch (const std::exception& e) {
+    why = e.what();
+  }
+  gmsh::finalize();
+  return why;
+}
+
 }  // namespace talus::fluid

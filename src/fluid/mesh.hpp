@@ -32,6 +32,8 @@ Mesh build_mesh(const MeshSpec& spec, MPI_Comm comm);
 
 // Serial part, exposed for tests: gmsh only, no renumbering.
 Mesh generate_mesh_gmsh(const MeshSpec& spec);
+// "" when gmsh reads the .msh file, else gmsh's reason (checked when a deck is loaded).
+std::string mesh_file_error(const std::string& file);
 // Renumber nodes along the longer axis of the bounding box and split them into
 // nranks contiguous blocks.
 void partition_mesh(Mesh& m, int nranks);

@@ -1,14 +1,19 @@
 // HDF5 helpers (serial use of the parallel library: one rank writes).
 #include "io/h5.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
 
 namespace talus::h5 {
 
 File::File(const std::string& path, bool write) {
+  errno = 0;
   id_ = write ? H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT)
               : H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (id_ < 0) throw std::runtime_error("HDF5: cannot " + std::string(write ? "create " : "open ") + path);
+  // The system's reason (a full disk, no permission) is otherwise only in HDF5's error stack.
+  const std::string why = errno ? std::string(" (") + std::strerror(errno) + ")" : "";
+  if (id_ < 0) throw std::runtime_error("HDF5: cannot " + std::string(write ? "create " : "open ") + path + why);
 }
 File::~File() {
   if (id_ >= 0) H5Fclose(id_);

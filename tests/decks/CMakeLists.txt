@@ -147,3 +147,56 @@ add_test(NAME deck_run_resolved_deck_roundtrip
                  -P ${TALUS_DECKS_DIR}/resolved_deck_roundtrip.cmake)
 set_tests_properties(deck_run_resolved_deck_roundtrip PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV}"
                      TIMEOUT 300)
+
+# 8. The fluid section: a bad value of each kind of key (enum, number range, number, integer,
+# flag, array length, array of words, named boundary item) on a valid fluid deck, sizes the
+# schema's ranges let through at 0, and a mesh file gmsh cannot read (a binary deck) or that
+# does not exist. "FLUID_SET key=value regex" pairs; the fluid/belos and fluid/ifpack2
+# sublists are judged by Belos and Ifpack2 (bad/belos_*.yaml, bad/ifpack2_*.yaml, bad/krylov_*).
+set(_fluid ${CMAKE_SOURCE_DIR}/inputs/fluid_rest.yaml)
+set(_raw_binary ${TALUS_DECKS_DIR}/raw/binary.yaml)
+foreach(case
+    "case|fluid/case=lake|key 'fluid/case': 'lake' is not one of"
+    "pressure_form|fluid/pressure_form=gauge|key 'fluid/pressure_form': 'gauge' is not one of"
+    "density_range|fluid/density=-1|key 'fluid/density': value -1 is out of range"
+    "density_zero|fluid/density=0|key 'fluid/density': must be above 0"
+    "viscosity_word|fluid/viscosity=thick|key 'fluid/viscosity': expected a number"
+    "dt_zero|fluid/dt=0|key 'fluid/dt': must be above 0"
+    "gravity_length|fluid/gravity=[0]|key 'fluid/gravity': expected 2 numbers, got 1"
+    "steady_flag|fluid/steady=maybe|key 'fluid/steady': expected true or false"
+    "output_every|fluid/output_every=-2|key 'fluid/output_every': value -2 is out of range"
+    "nonlinear_tol|fluid/nonlinear/tol=2|key 'fluid/nonlinear/tol': value 2 is out of range"
+    "nonlinear_iterations|fluid/nonlinear/max_iterations=0|key 'fluid/nonlinear/max_iterations': value 0 is out of range"
+    "nonlinear_method|fluid/nonlinear/method=secant|key 'fluid/nonlinear/method': 'secant' is not one of"
+    "stabilization|fluid/stabilization/supg=1e3|key 'fluid/stabilization/supg': value 1000 is out of range"
+    "solver|fluid/solver=lu|key 'fluid/solver': 'lu' is not one of"
+    "preconditioner|fluid/preconditioner=AMG|key 'fluid/preconditioner': 'AMG' is not one of"
+    "verbose|fluid/verbose=2|key 'fluid/verbose': expected true or false"
+    "mesh_type|fluid/mesh/type=circle|key 'fluid/mesh/type': 'circle' is not one of"
+    "mesh_h_zero|fluid/mesh/h=0|key 'fluid/mesh/h': must be above 0"
+    "mesh_cells|fluid/mesh/cells=[10,10,10]|key 'fluid/mesh/cells': expected 2 numbers, got 3"
+    "bc_type|fluid/bc/top/type=wall|key 'fluid/bc/top/type': 'wall' is not one of"
+    "bc_velocity|fluid/bc/top/velocity=[a,b]|key 'fluid/bc/top/velocity': expected a list of numbers"
+    "bc_pressure|fluid/bc/top/pressure=high|key 'fluid/bc/top/pressure': expected a number"
+    "pin_mode|fluid/pressure_pin/mode=always|key 'fluid/pressure_pin/mode': 'always' is not one of"
+    "porosity_min|fluid/porosity_min=0|key 'fluid/porosity_min': value 0 is out of range"
+    "porosity_base|fluid/porosity/base=1.5|key 'fluid/porosity/base': value 1.5 is out of range")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 kv)
+  list(GET parts 2 regex)
+  talus_deck_test(deck_fluid_${name} DECK ${_fluid} EXPECT_RC 2 REGEX "fluid_rest[.]yaml.*: ${regex}" LABELS unit
+                  ARGS check @DECK@ --set ${kv})
+endforeach()
+deck_cli_test(deck_fluid_mesh_file_unreadable DECK ${_fluid} EXPECT_RC 2
+              REGEX "key 'fluid/mesh/file': gmsh cannot read '[^']*raw/binary[.]yaml'" ABSENT @OUT@/run
+              ARGS run @DECK@ --out @OUT@/run --set fluid/mesh/type=file --set fluid/mesh/file=${_raw_binary})
+deck_cli_test(deck_fluid_mesh_file_missing DECK ${_fluid} EXPECT_RC 2
+              REGEX "key 'fluid/mesh/file': gmsh cannot read '[^']*no_such[.]msh': no such file"
+              ARGS check @DECK@ --set fluid/mesh/type=file --set fluid/mesh/file=@OUT@/no_such.msh)
+deck_cli_test(deck_run_bad_belos_writes_nothing DECK ${TALUS_DECKS_DIR}/bad/belos_unknown_key.yaml EXPECT_RC 2
+              REGEX "key 'fluid/belos/Maximum Iteration': not a parameter of Belos GMRES" ABSENT @OUT@/run
+              ARGS run @DECK@ --out @OUT@/run)
+# An output folder under /proc cannot be made: exit 1 with the reason.
+deck_cli_test(deck_run_out_under_proc DECK ${TALUS_DECKS_DIR}/good/tiny_run.yaml EXPECT_RC 1
+              REGEX "talus: error: .*cannot create directories.*/proc/talus_no_such_run" ARGS run @DECK@ --out /proc/talus_no_such_run)

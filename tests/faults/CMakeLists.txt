@@ -7,3 +7,9 @@ add_test(NAME faults_kill_restart
                  --checker $<TARGET_FILE:h5_readable> --deck ${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_column.yaml
                  --out ${CMAKE_CURRENT_BINARY_DIR}/out/kill_restart)
 set_tests_properties(faults_kill_restart PROPERTIES LABELS faults ENVIRONMENT "${TALUS_TEST_ENV}" TIMEOUT 600)
+
+# A full disk: exit 1 with the reason, no result half-written (skipped without mount rights).
+add_test(NAME faults_full_disk
+         COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh $<TARGET_FILE:talus> $<TARGET_FILE:h5_readable>
+                 ${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_column.yaml ${CMAKE_CURRENT_BINARY_DIR}/out/full_disk)
+set_tests_properties(faults_full_disk PROPERTIES LABELS faults ENVIRONMENT "${TALUS_TEST_ENV}" SKIP_RETURN_CODE 77)

@@ -1,0 +1,9 @@
+# fault: a Krylov method Belos does not have
+# expect: key 'fluid/krylov': 'CONJUGATE' is not a Belos solver
+talus:
+  scene:
+    kind: fluid
+  fluid:
+    case: rest
+    solver: belos
+    krylov: CONJUGATE
