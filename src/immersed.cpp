@@ -1,7 +1,10 @@
 // The fluid of an immersed column (see immersed.hpp).
 #include "immersed.hpp"
 
+#include <mpi.h>
+
 #include <cmath>
+#include <cstdio>
 
 #include "fluid/fluid_config.hpp"
 #include "run.hpp"
@@ -29,7 +32,8 @@ void check_scene(const Deck& deck) {
                                "] m and 1.2 H0 = " + std::to_string(1.2 * H0) + " m of height");
 }
 
-ImmersedFluid::ImmersedFluid(const Deck& deck, Output& out, double floor_end, double column_top) : out_(out) {
+ImmersedFluid::ImmersedFluid(const Deck& deck, Output& out, double floor_end, double column_top, long release_step)
+    : out_(out), release_step_(release_step) {
   fluid::FluidConfig cfg = fluid::config_from_deck(deck);
   // The fluid feels the grains' gravity: buoyancy comes from its hydrostatic pressure.
   auto g = deck.array("physics/gravity");
@@ -59,7 +63,7 @@ ImmersedFluid::ImmersedFluid(const Deck& deck, Output& out, double floor_end, do
 }
 
 void ImmersedFluid::before_step(Engine& e, long step) {
-  if (step % every_ != 0) return;
+  if ((step - release_step_) % every_ != 0) return;
   // Porosity and forces from the grains now and the fluid of the last step; the fluid
   // then advances with them, and the grain steps until the next one hold the forces.
   auto cs = coupler_->exchange(*solver_, e.bodies, e.disks);
@@ -67,7 +71,7 @@ void ImmersedFluid::before_step(Engine& e, long step) {
     out_.log("immersed: porosity clamped to fluid/porosity_min at " + std::to_string(cs.clamped) + " nodes");
     max_clamped_ = cs.clamped;
   }
-  max_outside_ = std::max(max_outside_, cs.outside);
+  max_outside_ = std::max(max_outside_, long(cs.outside));
   auto st = solver_->step(fluid_dt_);
   ++fluid_steps_;
   newton_its_ += st.iterations;
@@ -91,18 +95,81 @@ double ImmersedFluid::kinetic_energy() const {
   return ek;
 }
 
+namespace {
+std::vector<double> read_all(const h5::File& f, const std::string& name) {
+  size_t n = 1;
+  for (auto d : f.dims(name)) n *= d;
+  std::vector<double> v(n);
+  if (n) f.read(name, v.data());
+  return v;
+}
+}  // namespace
+
+std::vector<std::pair<const char*, long*>> ImmersedFluid::counters() {
+  return {{"fluid.steps", &fluid_steps_},         {"fluid.nonlinear_iterations", &newton_its_},
+          {"fluid.linear_iterations", &linear_its_}, {"fluid.unconverged_steps", &unconverged_},
+          {"fluid.max_clamped_nodes", &max_clamped_}, {"fluid.max_disks_outside", &max_outside_}};
+}
+
+void ImmersedFluid::save(h5::File* f) {
+  const auto st = solver_->gather_state();
+  const auto times = writer_->times();
+  if (!f) return;
+  const hsize_t nn = st.porosity.size();
+  int ranks = 1;
+  MPI_Comm_size(solver_->comm(), &ranks);
+  f->group("fluid");
+  f->attr("fluid.nodes", double(nn));
+  f->attr("fluid.ranks", double(ranks));
+  f->attr("fluid.time", st.time);
+  f->attr("fluid.release_step", double(release_step_));
+  for (auto [name, v] : counters()) f->attr(name, double(*v));
+  f->write("fluid/solution", st.solution.data(), {nn, 3});
+  f->write("fluid/porosity", st.porosity.data(), {nn});
+  f->write("fluid/porosity_old", st.porosity_old.data(), {nn});
+  if (!st.projection.empty()) f->write("fluid/projection", st.projection.data(), {nn, 3});
+  f->write("fluid/snapshot_times", times.data(), {times.size()});
+}
+
+void ImmersedFluid::restore(const h5::File& f) {
+  const long long nn = solver_->mesh().num_nodes();
+  if (f.attr_num("fluid.nodes") != double(nn))
+    throw DeckError("--restart: the checkpoint holds the fluid of a mesh of " +
+                    std::to_string(long(f.attr_num("fluid.nodes"))) + " nodes, the deck's has " +
+                    std::to_string(nn) + " (fluid/mesh changed): rerun the deck");
+  int ranks = 1;
+  MPI_Comm_size(solver_->comm(), &ranks);
+  if (f.attr_num("fluid.ranks") != ranks)
+    out_.log("immersed: checkpoint written on " + std::to_string(long(f.attr_num("fluid.ranks"))) +
+             " rank(s), resumed on " + std::to_string(ranks) + ": it continues, but not bit for bit");
+  fluid::FluidSolver::State st;
+  st.time = f.attr_num("fluid.time");
+  st.solution = read_all(f, "fluid/solution");
+  st.porosity = read_all(f, "fluid/porosity");
+  st.porosity_old = read_all(f, "fluid/porosity_old");
+  if (f.exists("fluid/projection")) st.projection = read_all(f, "fluid/projection");
+  solver_->restore_state(st);
+  release_step_ = long(f.attr_num("fluid.release_step"));
+  for (auto [name, v] : counters()) *v = long(f.attr_num(name));
+  writer_->resume(read_all(f, "fluid/snapshot_times"));
+}
+
 void ImmersedFluid::snapshot(double time) { writer_->write(*solver_, time); }
 
-void ImmersedFluid::summarise(Summary& s) const {
+void ImmersedFluid::summarise(Summary& s) {
   s.set("fluid.nodes", double(solver_->mesh().num_nodes()));
-  s.set("fluid.steps", double(fluid_steps_));
   s.set("fluid.dt", fluid_dt_);
-  s.set("fluid.nonlinear_iterations", double(newton_its_));
-  s.set("fluid.linear_iterations", double(linear_its_));
-  s.set("fluid.unconverged_steps", double(unconverged_));
-  s.set("fluid.max_clamped_nodes", double(max_clamped_));
-  s.set("fluid.max_disks_outside", double(max_outside_));
+  for (auto [name, v] : counters()) s.set(name, double(*v));
   s.set("fluid.final_ek", kinetic_energy());
+  // FNV-1a of the velocity, pressure and porosity bits: what the restart test compares.
+  unsigned long long h = 1469598103934665603ull;
+  for (const auto& field : {solver_->gather_solution(), solver_->gather_porosity()}) {
+    const auto* b = reinterpret_cast<const unsigned char*>(field.data());
+    for (size_t i = 0; i < field.size() * sizeof(double); ++i) h = (h ^ b[i]) * 1099511628211ull;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%016llx", h);
+  s.set("fluid.state_hash", std::string(buf));
 }
 
 }  // namespace talus

@@ -235,7 +235,7 @@ Simulation::Result Simulation::advance(double t_end, const std::function<bool()>
       if (on_snapshot) on_snapshot();
       next_snapshot_ += snap_every * std::max(1.0, std::floor((time - next_snapshot_) / snap_every) + 1);
     }
-    if (checkpoints && ckpt_every > 0 && time >= next_checkpoint_ + ckpt_every) {
+    if (ckpt_every > 0 && time >= next_checkpoint_ + ckpt_every) {
       checkpoint();
       next_checkpoint_ = time;
     }
@@ -245,13 +245,9 @@ Simulation::Result Simulation::advance(double t_end, const std::function<bool()>
                (max_steps > 0 && steps_run >= max_steps);
     MPI_Allreduce(MPI_IN_PLACE, &stop, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
     if (stop) {
-      if (checkpoints) {
-        checkpoint();
-        out.log("interrupted at t = " + std::to_string(time) + " s; checkpoint written to " +
-                out.path("checkpoint.h5") + " (resume with talus run DECK --restart)");
-      } else {
-        out.log("interrupted at t = " + std::to_string(time) + " s; no checkpoint in this stage");
-      }
+      checkpoint();
+      out.log("interrupted at t = " + std::to_string(time) + " s; checkpoint written to " +
+              out.path("checkpoint.h5") + " (resume with talus run DECK --restart)");
       return Result::Interrupted;
     }
     progress(t_end);

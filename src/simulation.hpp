@@ -9,6 +9,10 @@
 #include "engine.hpp"
 #include "io/output.hpp"
 
+namespace talus::h5 {
+class File;
+}
+
 namespace talus {
 
 EngineSettings engine_settings(const Deck& deck);
@@ -34,11 +38,12 @@ class Simulation {
   bool restore();                     // from out/checkpoint.h5; false if none
   void write_series_row();
 
-  // Hooks of coupled stages: before every grain step, and with every snapshot (on all
-  // ranks: a fluid snapshot is collective).
+  // Hooks of coupled stages: before every grain step, and with every snapshot and
+  // checkpoint (on all ranks: the fluid's are collective; the checkpoint file is given
+  // to the writing rank, null elsewhere).
   std::function<void()> before_step;
   std::function<void()> on_snapshot;
-  bool checkpoints = true;  // false: neither periodic nor interrupt checkpoints
+  std::function<void(h5::File*)> on_checkpoint;
 
   // Extra series columns (stages add front, height, fabric).
   std::vector<std::string> extra_columns;

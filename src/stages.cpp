@@ -215,7 +215,7 @@ int run_column(Simulation& sim, bool restart) {
       s.before_step = nullptr;
       s.on_snapshot = nullptr;
       s.extra_values = nullptr;
-      s.checkpoints = true;
+      s.on_checkpoint = nullptr;
     }
   } clear_hooks{sim};
   sim.extra_columns = {"front", "height", "theta_star", "anisotropy", "moving"};
@@ -296,8 +296,21 @@ int run_column(Simulation& sim, bool restart) {
   // A checkpoint with the collapse stage was written after the release (the release
   // itself writes none): never release twice.
   const bool in_collapse = resumed && sim.stage == kCollapse;
-  if (in_collapse && immersed)  // not written any more (see the release), but older folders may hold one
-    throw std::runtime_error("a checkpoint of an immersed collapse holds no fluid state: rerun the deck");
+  // The fluid steps with the grains from the release on, and goes into every checkpoint.
+  auto couple = [&](long release_step) {
+    fluid = std::make_unique<ImmersedFluid>(deck, out, col.floor_end, sim.stage_marks[2], release_step);
+    sim.before_step = [&]() { fluid->before_step(sim.engine, sim.step); };
+    sim.on_snapshot = [&]() { fluid->snapshot(sim.time); };
+    sim.on_checkpoint = [&](h5::File* f) { fluid->save(f); };
+  };
+  if (in_collapse && immersed) {
+    h5::File f(out.path("checkpoint.h5"), false);
+    if (!ImmersedFluid::in_checkpoint(f))  // written before the fluid was checkpointed
+      throw DeckError("--restart: " + out.path("checkpoint.h5") +
+                      " is of an immersed collapse but holds no fluid state (an older talus): rerun the deck");
+    couple(0);
+    fluid->restore(f);
+  }
   // Samples are made with their own friction (dense packing), collapses with the physics one.
   const double mu_prep = deck.num("column/preparation_friction");
   if (!in_collapse) sim.engine.set_friction(mu_prep, mu_prep);
@@ -364,15 +377,7 @@ int run_column(Simulation& sim, bool restart) {
     sim.stage = kCollapse;
     sim.stage_marks[1] = sim.time;
     sim.stage_marks[0] = sim.time;
-    if (immersed) {
-      fluid = std::make_unique<ImmersedFluid>(deck, out, col.floor_end, H0);
-      const long step0 = sim.step;
-      sim.before_step = [&, step0]() { fluid->before_step(sim.engine, sim.step - step0); };
-      sim.on_snapshot = [&]() { fluid->snapshot(sim.time); };
-      // A checkpoint would hold no fluid state: keep the last one of the sample stages.
-      sim.checkpoints = false;
-      out.log("immersed: no checkpoints during the collapse (the fluid state is not saved)");
-    }
+    if (immersed) couple(sim.step);
     out.log("release at t = " + std::to_string(sim.time) + " s: " + std::to_string(s0.bx.size()) +
             " grains, H0 = " + std::to_string(H0) + " m, porosity " + std::to_string(sim.stage_marks[3]));
     sim.start();

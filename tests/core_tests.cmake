@@ -108,3 +108,16 @@ talus_script_test(determinism_threads_immersed determinism.cmake DEFS DECK=${TAL
 string(REPLACE ";" "|" talus_mpirun_arg "${TALUS_MPIRUN}")  # a list does not survive -D
 talus_script_test(immersed_same_on_two_ranks immersed_ranks.cmake
                   DEFS "MPIRUN=${talus_mpirun_arg}" DECK=${TALUS_DECKS_OK}/tiny_immersed.yaml LABELS physics coupling mpi)
+
+# Restart of an immersed collapse: the fluid state goes into the checkpoint, so the run
+# stopped in the sample stages and twice in the collapse then resumed ends with the same
+# grain and fluid hashes and series.csv; a checkpoint without it is refused (exit 2).
+add_executable(h5_unlink ${CMAKE_SOURCE_DIR}/tests/h5_unlink.cpp)
+target_include_directories(h5_unlink SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_link_libraries(h5_unlink PRIVATE ${HDF5_C_LIBRARIES} MPI::MPI_CXX)
+talus_script_test(restart_immersed restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_immersed.yaml FLUID=1
+                  UNLINK=$<TARGET_FILE:h5_unlink> LABELS regression coupling)
+# ... on 2 ranks (the fluid distributed: gathered to rank 0 for the checkpoint, each rank
+# takes its slice back by node id).
+talus_script_test(restart_immersed_two_ranks restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_immersed.yaml FLUID=1
+                  "MPIRUN=${talus_mpirun_arg}" NP=2 LABELS regression coupling mpi)

@@ -34,6 +34,23 @@ void write_h5_atomic(const std::string& path, const std::vector<H5Dataset>& sets
     throw std::runtime_error("cannot rename " + tmp + " to " + path);
 }
 
+namespace {
+std::string snapshot_name(int k) {
+  char name[64];
+  std::snprintf(name, sizeof name, "fluid_%06d.h5", k);
+  return name;
+}
+}  // namespace
+
+void SnapshotWriter::resume(const std::vector<double>& times) {
+  times_.clear();
+  files_.clear();
+  for (double t : times) {
+    files_.push_back(snapshot_name(count()));
+    times_.push_back(t);
+  }
+}
+
 void SnapshotWriter::write(const FluidSolver& solver, double time) {
   const auto sol = solver.gather_solution();
   const auto phi = solver.gather_porosity();
@@ -53,8 +70,7 @@ void SnapshotWriter::write(const FluidSolver& solver, double time) {
     nodes_ = nn;
     triangles_ = nt;
   }
-  char name[64];
-  std::snprintf(name, sizeof name, "fluid_%06d.h5", count());
+  const std::string name = snapshot_name(count());
   H5Dataset vel{"velocity", std::vector<double>(3 * nn, 0.0), {}, nn, 3};
   H5Dataset p{"pressure", std::vector<double>(nn), {}, nn, 1};
   H5Dataset por{"porosity", phi, {}, nn, 1};
@@ -63,7 +79,7 @@ void SnapshotWriter::write(const FluidSolver& solver, double time) {
     vel.real[3 * i + 1] = sol[kDofs * i + 1];
     p.real[i] = sol[kDofs * i + 2];
   }
-  write_h5_atomic(out_.path(std::string("snapshots/") + name), {vel, p, por});
+  write_h5_atomic(out_.path("snapshots/" + name), {vel, p, por});
   times_.push_back(time);
   files_.push_back(name);
 

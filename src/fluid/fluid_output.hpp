@@ -15,6 +15,9 @@ class SnapshotWriter {
   explicit SnapshotWriter(Output& out) : out_(out) {}
   void write(const FluidSolver& solver, double time);  // collective
   int count() const { return static_cast<int>(times_.size()); }
+  // A restarted run goes on numbering and listing the snapshots written before.
+  const std::vector<double>& times() const { return times_; }
+  void resume(const std::vector<double>& times);
 
  private:
   Output& out_;

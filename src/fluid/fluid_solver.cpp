@@ -573,32 +573,57 @@ NonlinearStats FluidSolver::solve_steady() {
   return nonlinear_solve(0.0, true);
 }
 
-std::vector<double> FluidSolver::gather_solution() const {
+namespace {
+std::vector<double> owned_values(const mv_t& v) {
+  auto h = v.getLocalViewHost(Tpetra::Access::ReadOnly);
+  std::vector<double> out(h.extent(0));
+  for (size_t i = 0; i < out.size(); ++i) out[i] = h(i, 0);
+  return out;
+}
+void set_owned_values(mv_t& v, const double* first) {
+  auto h = v.getLocalViewHost(Tpetra::Access::OverwriteAll);
+  for (size_t i = 0; i < h.extent(0); ++i) h(i, 0) = first[i];
+}
+}  // namespace
+
+std::vector<double> FluidSolver::gather_nodal(const std::vector<double>& mine, int per_node) const {
   std::vector<int> counts(nranks_), displs(nranks_);
   for (int r = 0; r < nranks_; ++r) {
-    counts[r] = static_cast<int>(kDofs * (mesh_.owned_begin[r + 1] - mesh_.owned_begin[r]));
-    displs[r] = static_cast<int>(kDofs * mesh_.owned_begin[r]);
+    counts[r] = static_cast<int>(per_node * (mesh_.owned_begin[r + 1] - mesh_.owned_begin[r]));
+    displs[r] = static_cast<int>(per_node * mesh_.owned_begin[r]);
   }
-  std::vector<double> all(kDofs * mesh_.num_nodes());
-  auto h = x_->getLocalViewHost(Tpetra::Access::ReadOnly);
-  std::vector<double> mine(h.extent(0));
-  for (size_t i = 0; i < mine.size(); ++i) mine[i] = h(i, 0);
+  std::vector<double> all(per_node * mesh_.num_nodes());
   MPI_Allgatherv(mine.data(), static_cast<int>(mine.size()), MPI_DOUBLE, all.data(), counts.data(),
                  displs.data(), MPI_DOUBLE, comm_);
   return all;
 }
 
-std::vector<double> FluidSolver::gather_porosity() const {
-  std::vector<int> counts(nranks_), displs(nranks_);
-  for (int r = 0; r < nranks_; ++r) {
-    counts[r] = static_cast<int>(mesh_.owned_begin[r + 1] - mesh_.owned_begin[r]);
-    displs[r] = static_cast<int>(mesh_.owned_begin[r]);
-  }
-  std::vector<double> all(mesh_.num_nodes());
-  std::vector<double> mine(porosity_owned_);
-  MPI_Allgatherv(mine.data(), static_cast<int>(mine.size()), MPI_DOUBLE, all.data(), counts.data(),
-                 displs.data(), MPI_DOUBLE, comm_);
-  return all;
+std::vector<double> FluidSolver::gather_solution() const { return gather_nodal(owned_values(*x_), kDofs); }
+
+std::vector<double> FluidSolver::gather_porosity() const { return gather_nodal(porosity_owned_, 1); }
+
+FluidSolver::State FluidSolver::gather_state() const {
+  State s;
+  s.time = time_;
+  s.solution = gather_solution();
+  s.porosity = gather_porosity();
+  s.porosity_old = gather_nodal(porosity_old_owned_, 1);
+  if (!proj_prev_.is_null()) s.projection = gather_nodal(owned_values(*proj_prev_), kDofs);
+  return s;
+}
+
+void FluidSolver::restore_state(const State& s) {
+  const size_t nn = static_cast<size_t>(mesh_.num_nodes());
+  const bool oss = !proj_prev_.is_null();
+  if (s.solution.size() != kDofs * nn || s.porosity.size() != nn || s.porosity_old.size() != nn ||
+      s.projection.size() != (oss ? kDofs * nn : 0))
+    throw std::invalid_argument("FluidSolver::restore_state: fields of another mesh or subscale projection");
+  time_ = s.time;
+  porosity_owned_.assign(s.porosity.begin() + owned_begin_, s.porosity.begin() + owned_end_);
+  porosity_old_owned_.assign(s.porosity_old.begin() + owned_begin_, s.porosity_old.begin() + owned_end_);
+  refresh_porosity_overlap();
+  set_owned_values(*x_, s.solution.data() + kDofs * owned_begin_);
+  if (oss) set_owned_values(*proj_prev_, s.projection.data() + kDofs * owned_begin_);
 }
 
 PointValues FluidSolver::sample(const std::vector<double>& points) const {
@@ -692,22 +717,9 @@ std::vector<double> FluidSolver::apply_jacobian(const std::vector<double>& x, bo
   xo_old_->doImport(*x_old_, *importer_, Tpetra::INSERT);
   assemble_system(steady ? 0.0 : 1.0 / cfg_.dt, 0.0, true);
   mv_t in(owned_map_, 1), out(owned_map_, 1);
-  {
-    auto h = in.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (size_t i = 0; i < h.extent(0); ++i) h(i, 0) = x[kDofs * owned_begin_ + i];
-  }
+  set_owned_values(in, x.data() + kDofs * owned_begin_);
   Ac_->apply(in, out);
-  std::vector<int> counts(nranks_), displs(nranks_);
-  for (int r = 0; r < nranks_; ++r) {
-    counts[r] = static_cast<int>(kDofs * (mesh_.owned_begin[r + 1] - mesh_.owned_begin[r]));
-    displs[r] = static_cast<int>(kDofs * mesh_.owned_begin[r]);
-  }
-  std::vector<double> all(kDofs * mesh_.num_nodes()), mine(kDofs * num_owned_nodes());
-  auto h = out.getLocalViewHost(Tpetra::Access::ReadOnly);
-  for (size_t i = 0; i < mine.size(); ++i) mine[i] = h(i, 0);
-  MPI_Allgatherv(mine.data(), static_cast<int>(mine.size()), MPI_DOUBLE, all.data(), counts.data(),
-                 displs.data(), MPI_DOUBLE, comm_);
-  return all;
+  return gather_nodal(owned_values(out), kDofs);
 }
 
 double FluidSolver::time_assembly(bool matrix, int repeats) {

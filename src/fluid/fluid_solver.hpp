@@ -81,6 +81,18 @@ class FluidSolver {
   // The full solution on every rank: 3 per node (vx, vy, p), node id order.
   std::vector<double> gather_solution() const;
   std::vector<double> gather_porosity() const;
+
+  // What the next step reads besides the coupling fields (porosity, source and drag are
+  // set again before every step), in node-id order: a checkpoint of it continues a run
+  // bit for bit. Node ids do not depend on the rank count (partition_mesh sorts by x).
+  struct State {
+    double time = 0;                              // 0: the next porosity is also the old one
+    std::vector<double> solution;                 // 3 per node (vx, vy, p)
+    std::vector<double> porosity, porosity_old;   // 1 per node (d phi / dt uses both)
+    std::vector<double> projection;               // orthogonal subscales: the last Pi_h, 3 per node
+  };
+  State gather_state() const;         // collective
+  void restore_state(const State& s);  // this rank's owned slice of every field
   // Point evaluation (collective: gathers the solution).
   PointValues sample(const std::vector<double>& points) const;
   // Force of the fluid on the boundary group (sum of consistent reactions at its
@@ -106,6 +118,8 @@ class FluidSolver {
   // returns |Pi_new - Pi_old| and sets |Pi_new| (owned 2-norms).
   double update_projection(double inv_dt, double* norm);
   double residual_norm() const;
+  // Owned values (per_node per owned node) of every rank, gathered in node-id order.
+  std::vector<double> gather_nodal(const std::vector<double>& mine, int per_node) const;
 
   FluidConfig cfg_;
   MPI_Comm comm_;

@@ -267,8 +267,14 @@ struct CheckpointIO {
 };
 
 void Simulation::checkpoint() {
-  if (!out.writer()) return;
-  h5_atomic(out.path("checkpoint.h5"), [&](h5::File& f) { CheckpointIO::save(*this, f); });
+  if (!out.writer()) {
+    if (on_checkpoint) on_checkpoint(nullptr);  // the other ranks take part in the gathers
+    return;
+  }
+  h5_atomic(out.path("checkpoint.h5"), [&](h5::File& f) {
+    CheckpointIO::save(*this, f);
+    if (on_checkpoint) on_checkpoint(&f);
+  });
 }
 
 bool Simulation::restore() {
