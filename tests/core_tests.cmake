@@ -117,6 +117,10 @@ target_include_directories(h5_unlink SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(h5_unlink PRIVATE ${HDF5_C_LIBRARIES} MPI::MPI_CXX)
 talus_script_test(restart_immersed restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_immersed.yaml FLUID=1
                   UNLINK=$<TARGET_FILE:h5_unlink> LABELS regression coupling)
+# ... with one fluid step per 2 grain steps: the stop one step after the late one falls
+# between two fluid steps, which resume in phase (counted from the checkpointed release step).
+talus_script_test(restart_immersed_two_grain_steps restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_immersed.yaml
+                  FLUID=1 SETS=fluid/dt=4e-4 LABELS regression coupling)
 # ... on 2 ranks (the fluid distributed: gathered to rank 0 for the checkpoint, each rank
 # takes its slice back by node id).
 talus_script_test(restart_immersed_two_ranks restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_immersed.yaml FLUID=1
