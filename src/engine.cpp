@@ -152,8 +152,10 @@ void Engine::set_rotation_frozen(bool frozen) {
   auto flags = bodies.flags;
   auto ii = bodies.inv_inertia, I = bodies.inertia;
   auto v = bodies.v;
-  Kokkos::parallel_for("Engine::set_rotation_frozen", range_t(0, bodies.n), KOKKOS_LAMBDA(int k) {
-    if (flags(k) & kFixed) return;
+  int changed = 0;
+  Kokkos::parallel_reduce("Engine::set_rotation_frozen", range_t(0, bodies.n), KOKKOS_LAMBDA(int k, int& n) {
+    if ((flags(k) & kFixed) || bool(flags(k) & kRotationFrozen) == frozen) return;
+    ++n;
     if (frozen) {
       flags(k) |= kRotationFrozen;
       ii(k) = 0;
@@ -162,8 +164,11 @@ void Engine::set_rotation_frozen(bool frozen) {
       flags(k) &= ~kRotationFrozen;
       ii(k) = 1.0 / I(k);
     }
-  });
-  warm.n = 0;  // the contact problem changed: no warm start across the switch
+  }, changed);
+  // The contact problem changed: no warm start across the switch. A call that changes
+  // nothing (a restart inside the frozen stage freezes again) keeps it, or the restart
+  // would not continue bit for bit.
+  if (changed > 0) warm.n = 0;
 }
 
 void Engine::set_segment_active(int k, bool active) {

@@ -53,8 +53,10 @@ talus_script_test(determinism_threads_legacy determinism.cmake DEFS DECK=${TALUS
                   LABELS physics regression)
 
 # Restart: interrupted (max_wall_time) then resumed equals one uninterrupted run.
+# Extra stops in the frozen (steps 1380-2660 of this deck) and the free (2660-3540)
+# settling stages: a restart at 1420 once lost the warm start (re-freezing cleared it).
 talus_script_test(restart_equals_uninterrupted restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
-                  LABELS regression)
+                  "EXTRA_STOPS=1420|1500|2000|3000" LABELS regression)
 
 # ... with the history-dependent options too: incremental colours (checkpointed), the
 # active set, alternating order, checks every k iterations and splits.

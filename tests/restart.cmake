@@ -4,7 +4,7 @@
 # FLUID (an immersed deck): the fluid's hash must agree too, a second stop one step after
 # the late one lands between two fluid steps when a fluid step spans several grain steps,
 # and with UNLINK (tests/h5_unlink) the checkpoint of the collapse stripped of its fluid
-# state (as an older talus wrote it) is refused with exit 2.
+# state (as an older talus wrote it) is refused with exit 2. EXTRA_STOPS: more stops.
 include(${CMAKE_CURRENT_LIST_DIR}/summary.cmake)
 set_args("${SETS}" sets)
 set(talus ${TALUS})
@@ -25,6 +25,11 @@ endif()
 summary_value(${OUT}_full steps steps)
 math(EXPR late "${steps} * 9 / 10")
 set(stops 900 ${late})
+# EXTRA_STOPS: '|'-separated steps, e.g. one in each settling stage of the deck.
+if(EXTRA_STOPS)
+  string(REPLACE "|" ";" extra "${EXTRA_STOPS}")
+  list(APPEND stops ${extra})
+endif()
 if(FLUID)
   math(EXPR late1 "${late} + 1")
   list(APPEND stops ${late1})
@@ -38,11 +43,12 @@ foreach(stop ${stops})
   endif()
   file(READ ${OUT}_${stop}/log.txt log)
   string(FIND "${log}" "release at" released)
-  if(NOT stop EQUAL 900 AND released EQUAL -1)
+  list(FIND extra ${stop} is_extra)
+  if(stop GREATER_EQUAL late AND released EQUAL -1)
     message(FATAL_ERROR "the run stopped after ${stop} steps should be in the collapse")
   endif()
-  if(stop EQUAL 900 AND NOT released EQUAL -1)
-    message(FATAL_ERROR "the run stopped after 900 steps should be in the sample stages")
+  if((stop EQUAL 900 OR NOT is_extra EQUAL -1) AND NOT released EQUAL -1)
+    message(FATAL_ERROR "the run stopped after ${stop} steps should be in the sample stages")
   endif()
   if(FLUID AND UNLINK AND stop EQUAL late)
     file(REMOVE_RECURSE ${OUT}_old)

@@ -5,7 +5,7 @@ target_link_libraries(h5_readable PRIVATE talus_core)
 add_test(NAME faults_kill_restart
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kill_restart.py --talus $<TARGET_FILE:talus>
                  --checker $<TARGET_FILE:h5_readable> --deck ${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_column.yaml
-                 --out ${CMAKE_CURRENT_BINARY_DIR}/out/kill_restart)
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/out/kill_restart --bitwise)
 set_tests_properties(faults_kill_restart PROPERTIES LABELS faults ENVIRONMENT "${TALUS_TEST_ENV}" TIMEOUT 600)
 
 # A full disk: exit 1 with the reason, no result half-written (skipped without mount rights).

@@ -7,8 +7,8 @@ never goes back, every snapshot file and grains.xdmf under its final name is who
 is then resumed with --restart (killed again later, and must say it resumed); after the last
 kill it runs to the end: status done, series.csv rows in time order with none missing, every
 snapshot file in grains.xdmf once and in order, no temporary file left. Whether it also ends
-bit for bit as the uninterrupted run is printed (--bitwise requires it: docs/reliability.md
-says why it is not required by default). The seed (TALUS_FAULT_SEED, else --seed) is
+bit for bit as the uninterrupted run is printed (--bitwise, which the ctest passes, requires
+it). The seed (TALUS_FAULT_SEED, else --seed) is
 printed: a failure reruns with it.
 """
 import argparse
