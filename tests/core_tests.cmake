@@ -116,11 +116,11 @@ talus_script_test(immersed_same_on_two_ranks immersed_ranks.cmake
 # Restart of an immersed collapse: the fluid state goes into the checkpoint, so the run
 # stopped in the sample stages and twice in the collapse then resumed ends with the same
 # grain and fluid hashes and series.csv; a checkpoint without it is refused (exit 2).
-add_executable(h5_unlink ${CMAKE_SOURCE_DIR}/tests/h5_unlink.cpp)
-target_include_directories(h5_unlink SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
-target_link_libraries(h5_unlink PRIVATE ${HDF5_C_LIBRARIES} MPI::MPI_CXX)
+add_executable(h5_edit ${CMAKE_SOURCE_DIR}/tests/h5_edit.cpp)
+target_include_directories(h5_edit SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_link_libraries(h5_edit PRIVATE ${HDF5_C_LIBRARIES} MPI::MPI_CXX)
 talus_script_test(restart_immersed restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_immersed.yaml FLUID=1
-                  UNLINK=$<TARGET_FILE:h5_unlink> LABELS regression coupling)
+                  H5EDIT=$<TARGET_FILE:h5_edit> LABELS regression coupling)
 # ... with one fluid step per 2 grain steps: the stop one step after the late one falls
 # between two fluid steps, which resume in phase (counted from the checkpointed release step).
 talus_script_test(restart_immersed_two_grain_steps restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_immersed.yaml

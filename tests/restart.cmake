@@ -3,7 +3,7 @@
 # launcher with its rank flag, and NP: every run on NP ranks, one thread each).
 # FLUID (an immersed deck): the fluid's hash must agree too, a second stop one step after
 # the late one lands between two fluid steps when a fluid step spans several grain steps,
-# and with UNLINK (tests/h5_unlink) the checkpoint of the collapse stripped of its fluid
+# and with H5EDIT (tests/h5_edit) the checkpoint of the collapse stripped of its fluid
 # state (as an older talus wrote it) is refused with exit 2. EXTRA_STOPS: more stops.
 include(${CMAKE_CURRENT_LIST_DIR}/summary.cmake)
 set_args("${SETS}" sets)
@@ -50,10 +50,10 @@ foreach(stop ${stops})
   if((stop EQUAL 900 OR NOT is_extra EQUAL -1) AND NOT released EQUAL -1)
     message(FATAL_ERROR "the run stopped after ${stop} steps should be in the sample stages")
   endif()
-  if(FLUID AND UNLINK AND stop EQUAL late)
+  if(FLUID AND H5EDIT AND stop EQUAL late)
     file(REMOVE_RECURSE ${OUT}_old)
     file(COPY ${OUT}_${stop}/ DESTINATION ${OUT}_old)
-    execute_process(COMMAND ${UNLINK} ${OUT}_old/checkpoint.h5 fluid RESULT_VARIABLE rc)
+    execute_process(COMMAND ${H5EDIT} ${OUT}_old/checkpoint.h5 unlink fluid RESULT_VARIABLE rc)
     if(NOT rc EQUAL 0)
       message(FATAL_ERROR "cannot strip the fluid state from the checkpoint (${rc})")
     endif()

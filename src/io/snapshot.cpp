@@ -1,9 +1,12 @@
 // Snapshots (HDF5 + an XDMF temporal collection ParaView opens) and checkpoints
 // (the whole engine state, so a restarted run continues bit for bit).
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
+#include "deck.hpp"
 #include "io/h5.hpp"
 #include "simulation.hpp"
 
@@ -188,6 +191,9 @@ struct CheckpointIO {
     std::vector<double> rows;
     for (size_t i = 0; i < ser.rows(); ++i) rows.insert(rows.end(), ser.row_at(i).begin(), ser.row_at(i).end());
     f.write("series", rows.data(), {ser.rows(), ser.names().size()});
+    std::string names;
+    for (const auto& n : ser.names()) names += (names.empty() ? "" : ",") + n;
+    f.write("series_columns", names.data(), {names.size()});
   }
 
   static void load(Simulation& s, h5::File& f) {
@@ -285,16 +291,50 @@ struct CheckpointIO {
     }
     e.contacts = Contacts();
     refresh_disks(b, d);
+    load_series(s, f);
+  }
+
+  // The series is matched to this version's columns by name: a column the checkpoint lacks
+  // (one added since it was written) reads NaN in the rows before the restart. Checkpoints
+  // written before the names were stored are taken as they are, or without the energy
+  // balance's `ed` column; any other width is refused as bad input.
+  static void load_series(Simulation& s, h5::File& f) {
     auto dims = f.dims("series");
-    std::vector<double> rows(dims[0] * dims[1]);
+    const size_t width = dims.size() > 1 ? dims[1] : 0;
+    std::vector<double> rows(dims[0] * width);
     if (!rows.empty()) f.read("series", rows.data());
-    auto& ser = s.out.series();
     auto names = s.base_columns_;
     names.insert(names.end(), s.extra_columns.begin(), s.extra_columns.end());
+    std::vector<std::string> stored;
+    if (f.exists("series_columns")) {
+      std::string text(f.dims("series_columns")[0], '\0');
+      if (!text.empty()) f.read("series_columns", text.data());
+      std::stringstream in(text);
+      for (std::string n; std::getline(in, n, ',');) stored.push_back(n);
+    } else if (width == names.size()) {
+      stored = names;
+    } else if (width + 1 == names.size()) {  // before the energy balance
+      stored = names;
+      stored.erase(std::find(stored.begin(), stored.end(), "ed"));
+    }
+    if (dims[0] > 0 && stored.size() != width)
+      throw DeckError("--restart: " + s.out.path("checkpoint.h5") + " holds a series of " + std::to_string(width) +
+                      " columns where this talus writes " + std::to_string(names.size()) +
+                      ": it was written by an older talus (run without --restart to start afresh)");
+    std::vector<int> from(names.size(), -1);
+    for (size_t j = 0; j < names.size(); ++j) {
+      auto it = std::find(stored.begin(), stored.end(), names[j]);
+      if (it != stored.end()) from[j] = int(it - stored.begin());
+    }
+    auto& ser = s.out.series();
     ser = Series();
     if (dims[0] > 0) ser.columns(names);
-    for (size_t i = 0; i < dims[0]; ++i)
-      ser.row(std::vector<double>(rows.begin() + i * dims[1], rows.begin() + (i + 1) * dims[1]));
+    for (size_t i = 0; i < dims[0]; ++i) {
+      std::vector<double> r(names.size(), std::numeric_limits<double>::quiet_NaN());
+      for (size_t j = 0; j < names.size(); ++j)
+        if (from[j] >= 0) r[j] = rows[i * width + from[j]];
+      ser.row(r);
+    }
   }
 };
 

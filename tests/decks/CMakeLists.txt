@@ -81,6 +81,13 @@ add_test(NAME deck_restart_corrupt
          COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DDECK=${TALUS_DECKS_DIR}/good/tiny_run.yaml
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/deck_restart_corrupt -P ${TALUS_DECKS_DIR}/restart_corrupt.cmake)
 set_tests_properties(deck_restart_corrupt PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV}")
+# A checkpoint of an older talus (a narrower series): resumed where the columns can be placed,
+# refused with exit 2 where they cannot.
+add_test(NAME deck_restart_old_series
+         COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DH5EDIT=$<TARGET_FILE:h5_edit>
+                 -DDECK=${TALUS_DECKS_DIR}/good/tiny_run.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/deck_restart_old_series -P ${TALUS_DECKS_DIR}/restart_old_series.cmake)
+set_tests_properties(deck_restart_old_series PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV}")
 
 # 4. --set overrides are validated like deck values.
 set(_good ${TALUS_DECKS_DIR}/good/minimal.yaml)

@@ -1,0 +1,81 @@
+# A checkpoint of an older talus, whose series lacks columns this version writes:
+# 1. one written before the energy balance (no `ed` column, no column names) resumes, and
+#    the series ends as the uninterrupted run's with `ed` reading nan before the restart;
+# 2. one whose width cannot be placed is refused with exit 2, naming the file and the
+#    reason, and the folder is left as it was.
+#   cmake -DTALUS=exe -DH5EDIT=exe -DDECK=deck -DOUT=dir -P restart_old_series.cmake
+cmake_minimum_required(VERSION 3.18)
+include(${CMAKE_CURRENT_LIST_DIR}/../summary.cmake)
+file(REMOVE_RECURSE "${OUT}")
+talus_run("uninterrupted run" run ${DECK} --out ${OUT}/full --quiet)
+execute_process(COMMAND ${TALUS} run ${DECK} --out ${OUT}/stop --quiet --set run/max_steps=5 RESULT_VARIABLE rc)
+if(NOT rc EQUAL 3)
+  message(FATAL_ERROR "the stopped run should exit 3 (got ${rc})")
+endif()
+file(STRINGS ${OUT}/stop/series.csv stopped)
+list(LENGTH stopped n_stopped)
+math(EXPR n_old "${n_stopped} - 1")  # rows held by the checkpoint
+file(STRINGS ${OUT}/full/series.csv full)
+list(GET full 0 header)
+string(REPLACE "," ";" names "${header}")
+list(FIND names ed k_ed)
+if(k_ed LESS 0 OR n_old LESS 1)
+  message(FATAL_ERROR "no ed column (${header}) or no rows before the stop (${n_old})")
+endif()
+
+# Makes OUT/NAME, a copy of the stopped run with the series columns COLUMNS... dropped.
+function(older name)
+  file(COPY ${OUT}/stop/ DESTINATION ${OUT}/${name})
+  execute_process(COMMAND ${H5EDIT} ${OUT}/${name}/checkpoint.h5 unlink series_columns RESULT_VARIABLE rc)
+  foreach(k ${ARGN})
+    execute_process(COMMAND ${H5EDIT} ${OUT}/${name}/checkpoint.h5 drop-column series ${k} RESULT_VARIABLE rc2)
+    if(NOT rc EQUAL 0 OR NOT rc2 EQUAL 0)
+      message(FATAL_ERROR "cannot edit ${name}/checkpoint.h5 (${rc}, ${rc2})")
+    endif()
+  endforeach()
+endfunction()
+
+# 1. Before the energy balance.
+older(no_ed ${k_ed})
+talus_run("restart of a checkpoint without ed" run ${DECK} --out ${OUT}/no_ed --quiet --restart)
+file(STRINGS ${OUT}/no_ed/series.csv resumed)
+if(NOT resumed STREQUAL full)
+  list(LENGTH resumed n_resumed)
+  list(LENGTH full n_full)
+  if(NOT n_resumed EQUAL n_full)
+    message(FATAL_ERROR "the resumed series has ${n_resumed} lines, the uninterrupted one ${n_full}")
+  endif()
+  math(EXPR last "${n_full} - 1")
+  foreach(i RANGE 1 ${last})
+    list(GET full ${i} want)
+    list(GET resumed ${i} got)
+    if(i LESS_EQUAL n_old)  # rows from the checkpoint: ed unknown
+      string(REPLACE "," ";" w "${want}")
+      list(REMOVE_AT w ${k_ed})
+      list(INSERT w ${k_ed} nan)
+      string(REPLACE ";" "," want "${w}")
+    endif()
+    if(NOT got STREQUAL want)
+      message(FATAL_ERROR "series row ${i} after the restart:\n  ${got}\nexpected\n  ${want}")
+    endif()
+  endforeach()
+else()
+  message(FATAL_ERROR "the rows from the checkpoint should read nan in ed, not the values they never stored")
+endif()
+message(STATUS "checkpoint without ed: resumed, ${n_old} old rows with ed = nan, the rest as uninterrupted")
+
+# 2. Two columns missing: refused before anything is written.
+older(narrow ${k_ed} 0)
+file(SHA256 ${OUT}/narrow/checkpoint.h5 sum_before)
+file(GLOB before RELATIVE ${OUT}/narrow ${OUT}/narrow/*)
+execute_process(COMMAND ${TALUS} run ${DECK} --out ${OUT}/narrow --quiet --restart
+                RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
+file(SHA256 ${OUT}/narrow/checkpoint.h5 sum_after)
+file(GLOB after RELATIVE ${OUT}/narrow ${OUT}/narrow/*)
+if(NOT rc EQUAL 2 OR NOT "${o}${e}" MATCHES "--restart: [^ ]*/narrow/checkpoint[.]h5 holds a series of [0-9]+ columns.*older talus")
+  message(FATAL_ERROR "a series of the wrong width: exit ${rc}, expected 2 and the reason\n${o}${e}")
+endif()
+if(NOT sum_before STREQUAL sum_after OR NOT before STREQUAL after)
+  message(FATAL_ERROR "the refused restart changed the folder (${before} -> ${after})")
+endif()
+message(STATUS "series of the wrong width: exit 2, folder untouched")
