@@ -28,12 +28,13 @@ execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOU
 if(NOT TALUS_GIT_HASH)
   set(TALUS_GIT_HASH unknown)
 endif()
-configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/talus_version.hpp @ONLY)
+configure_file(src/app/version.hpp.in ${CMAKE_BINARY_DIR}/generated/talus_version.hpp @ONLY)
 
 set(TALUS_WARNINGS -Wall -Wextra)
 
-file(GLOB TALUS_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp src/io/*.cpp src/fluid/*.cpp src/coupling/*.cpp)
-list(REMOVE_ITEM TALUS_CORE_SOURCES ${CMAKE_SOURCE_DIR}/src/main.cpp)
+# src/ by module (app, core, grains, fluid, coupling, sim, scenes, io; docs/architecture.md).
+file(GLOB_RECURSE TALUS_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+list(REMOVE_ITEM TALUS_CORE_SOURCES ${CMAKE_SOURCE_DIR}/src/app/main.cpp)
 add_library(talus_core STATIC ${TALUS_CORE_SOURCES})
 target_include_directories(talus_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}
                            ${CMAKE_BINARY_DIR}/generated)
@@ -44,7 +45,7 @@ target_link_libraries(talus_core PUBLIC ${Trilinos_LIBRARIES} ${Trilinos_TPL_LIB
 target_compile_options(talus_core PRIVATE ${TALUS_WARNINGS})
 target_compile_definitions(talus_core PUBLIC TALUS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 
-add_executable(talus src/main.cpp)
+add_executable(talus src/app/main.cpp)
 target_link_libraries(talus PRIVATE talus_core)
 target_compile_options(talus PRIVATE ${TALUS_WARNINGS})
 install(TARGETS talus)

@@ -10,7 +10,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "engine.hpp"
+#include "grains/engine.hpp"
 
 using namespace talus;
 

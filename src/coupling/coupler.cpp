@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "fluid/fluid_solver.hpp"
-#include "model.hpp"
+#include "core/model.hpp"
 
 namespace talus {
 

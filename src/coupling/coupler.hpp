@@ -1,6 +1,6 @@
 #pragma once
 // Fluid-grain coupling, host side: owns the mesh search structure and runs the coupling
-// kernels (kernels/coupling.hpp) in the order of one explicit exchange:
+// kernels (kernels/coupling/coupling.hpp) in the order of one explicit exchange:
 //   locate disks -> porosity -> disk forces (into Disks::force) -> reaction on the nodes.
 // The mesh and the grains are replicated on every rank, so every rank computes the same
 // nodal fields and keeps its owned slice: no reduction over ranks is needed.
@@ -8,7 +8,7 @@
 
 #include "fluid/fluid_config.hpp"
 #include "fluid/mesh.hpp"
-#include "kernels/coupling.hpp"
+#include "kernels/coupling/coupling.hpp"
 
 namespace talus {
 

@@ -2,7 +2,7 @@
 // and the translation of a validated deck into FluidConfig.
 #include <stdexcept>
 
-#include "deck.hpp"
+#include "core/deck.hpp"
 #include "fluid/fluid_config.hpp"
 
 namespace talus {

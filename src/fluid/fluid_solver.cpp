@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "model.hpp"
+#include "core/model.hpp"
 
 namespace talus::fluid {
 

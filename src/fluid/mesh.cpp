@@ -12,7 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "model.hpp"
+#include "core/model.hpp"
 
 namespace talus::fluid {
 

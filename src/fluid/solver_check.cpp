@@ -11,7 +11,7 @@
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <sstream>
 
-#include "deck.hpp"
+#include "core/deck.hpp"
 #include "fluid/fluid_config.hpp"
 #include "fluid/fluid_types.hpp"
 #include "fluid/linear_solver.hpp"

@@ -6,9 +6,9 @@
 #include <limits>
 #include <sstream>
 
-#include "deck.hpp"
+#include "core/deck.hpp"
 #include "io/h5.hpp"
-#include "simulation.hpp"
+#include "sim/simulation.hpp"
 
 namespace talus {
 

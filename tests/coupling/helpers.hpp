@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "coupling/coupler.hpp"
-#include "engine.hpp"
+#include "grains/engine.hpp"
 #include "fluid/mesh.hpp"
 
 namespace talus::test {

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "deck.hpp"
-#include "fluid/fluid_case.hpp"
+#include "core/deck.hpp"
+#include "scenes/fluid_case.hpp"
 
 using namespace talus;
 

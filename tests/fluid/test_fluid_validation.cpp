@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "fluid/fluid_case.hpp"
+#include "scenes/fluid_case.hpp"
 #include "fluid_cases.hpp"
 
 using namespace talus::fluid;

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "engine.hpp"
-#include "diagnostics.hpp"
+#include "grains/engine.hpp"
+#include "sim/diagnostics.hpp"
 
 namespace talus::test {
 

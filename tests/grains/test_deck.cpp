@@ -1,7 +1,7 @@
 // Deck validation: defaults, overrides, errors that name the key.
 #include <gtest/gtest.h>
 
-#include "deck.hpp"
+#include "core/deck.hpp"
 
 namespace talus {
 namespace {

@@ -10,7 +10,7 @@
 #include <cstdio>
 
 #include "helpers.hpp"
-#include "io/fclib.hpp"
+#include "grains/fclib.hpp"
 #include "io/h5.hpp"
 
 namespace talus {

@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "helpers.hpp"
-#include "kernels/detect.hpp"
-#include "kernels/neighbours.hpp"
-#include "kernels/nscd.hpp"
+#include "kernels/grains/detect.hpp"
+#include "kernels/grains/neighbours.hpp"
+#include "kernels/grains/nscd.hpp"
 
 namespace talus {
 namespace {

@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "helpers.hpp"
-#include "kernels/nscd.hpp"
+#include "kernels/grains/nscd.hpp"
 
 namespace talus {
 namespace {

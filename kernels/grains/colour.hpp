@@ -1,0 +1,256 @@
+#pragma once
+// Colouring of the contact graph: two contacts conflict when they share a body that
+// can move. Within one colour no two contacts touch the same body, so a parallel
+// sweep over a colour equals the sequential one.
+// Jones-Plassmann colouring with priorities hashed from the contact keys: in each
+// round, an uncoloured contact whose priority beats every uncoloured neighbour takes
+// the smallest colour its neighbours lack. No neighbour of such a contact changes in
+// that round, so the result does not depend on the schedule or the thread count.
+// (KokkosKernels' VBD colouring was measured at 60 % of the step time: it allocates
+// and clears large work arrays on every call.)
+
+#include <algorithm>
+
+#include "kernels/common/search.hpp"
+#include "kernels/types.hpp"
+
+namespace talus {
+
+// Contacts incident to each body, sorted by contact index (compressed rows).
+struct Incidence {
+  int_v start;  // size nbodies + 1
+  int_v list;
+  int_v cursor;
+
+  void build(int nbodies, const Contacts& c) {
+    if (int(start.extent(0)) != nbodies + 1) {
+      start = int_v("Incidence::start", nbodies + 1);
+      cursor = int_v("Incidence::cursor", nbodies);
+    }
+    Kokkos::deep_copy(cursor, 0);
+    auto cur = cursor, st = start;
+    auto cb = c.body;
+    Kokkos::parallel_for("Incidence::count", range_t(0, c.n), KOKKOS_LAMBDA(int k) {
+      if (cb(k, 0) >= 0) Kokkos::atomic_increment(&cur(cb(k, 0)));
+      Kokkos::atomic_increment(&cur(cb(k, 1)));
+    });
+    int total = 0;
+    Kokkos::parallel_scan(
+        "Incidence::offsets", range_t(0, nbodies),
+        KOKKOS_LAMBDA(int b, int& acc, bool final) {
+          if (final) st(b) = acc;
+          acc += cur(b);
+          if (final && b == nbodies - 1) st(nbodies) = acc;
+        },
+        total);
+    if (int(list.extent(0)) < total) list = int_v("Incidence::list", total + total / 2 + 16);
+    Kokkos::deep_copy(cursor, 0);
+    auto li = list;
+    Kokkos::parallel_for("Incidence::fill", range_t(0, c.n), KOKKOS_LAMBDA(int k) {
+      for (int side = 0; side < 2; ++side) {
+        int b = cb(k, side);
+        if (b < 0) continue;
+        li(st(b) + Kokkos::atomic_fetch_add(&cur(b), 1)) = k;
+      }
+    });
+    // The fill order depends on the threads; sorting each row restores one order.
+    Kokkos::parallel_for("Incidence::sort_rows", range_t(0, nbodies), KOKKOS_LAMBDA(int b) {
+      for (int u = st(b) + 1; u < st(b + 1); ++u)
+        for (int w = u; w > st(b) && li(w - 1) > li(w); --w) {
+          int t = li(w);
+          li(w) = li(w - 1);
+          li(w - 1) = t;
+        }
+    });
+  }
+};
+
+struct Colouring {
+  int_v adj_start, adj;  // contact conflict graph
+  int_v colour_start;    // contacts of colour k: order(colour_start(k) .. colour_start(k+1))
+  int_v order;
+  int_v next;            // colour chosen in the current round
+  Kokkos::View<unsigned long long*, device_t> priority;
+  int ncolours = 0;
+  int_v count_;
+
+  // Colours c (fills c.colour, 0-based) given the body incidence lists. Incremental
+  // (keep = true): a contact whose key was in the last colouring keeps its colour (the
+  // same disk pair, so the same bodies: persisting contacts never conflict among
+  // themselves) and only the new ones are coloured, around them. The result depends
+  // on the keys only, so it is the same for any thread count.
+  void run(const Bodies& b, const Contacts& c, const Incidence& inc, bool keep = false) {
+    ncolours = 0;
+    if (c.n == 0) {
+      prev_n_ = 0;
+      return;
+    }
+    const int n = c.n;
+    if (int(next.extent(0)) < n) {
+      next = int_v("Colouring::next", c.capacity);
+      priority = Kokkos::View<unsigned long long*, device_t>("Colouring::priority", c.capacity);
+    }
+    auto col = c.colour, nx = next;
+    auto pr = priority;
+    auto key = c.key;
+    auto ok = prev_key_;
+    auto oc = prev_colour_;
+    const int on = keep ? prev_n_ : 0;
+    int left = 0;
+    Kokkos::parallel_reduce("Colouring::init", range_t(0, n), KOKKOS_LAMBDA(int k, int& fresh) {
+      unsigned long long h = (unsigned long long)key(k) * 0x9E3779B97F4A7C15ull;  // splitmix64
+      h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
+      h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
+      pr(k) = h ^ (h >> 31);
+      const int lo = lower_bound(ok, on, key(k));  // the previous keys are sorted
+      col(k) = (lo < on && ok(lo) == key(k)) ? oc(lo) : -1;
+      if (col(k) < 0) ++fresh;
+    }, left);
+    // Only the contacts still to colour read their neighbours: the graph is built for them.
+    build_graph(b, c, inc);
+    auto as = adj_start, ad = adj;
+    if (left < n) {  // kept colours count even when nothing new is coloured
+      int top = 0;
+      Kokkos::parallel_reduce("Colouring::kept", range_t(0, n),
+                              KOKKOS_LAMBDA(int k, int& mx) { if (col(k) > mx) mx = col(k); },
+                              Kokkos::Max<int>(top));
+      ncolours = top + 1;
+    }
+    while (left > 0) {
+      Kokkos::parallel_for("Colouring::round", range_t(0, n), KOKKOS_LAMBDA(int k) {
+        nx(k) = col(k);
+        if (col(k) >= 0) return;
+        unsigned long long used = 0;  // colours 0..63 taken by coloured neighbours
+        for (int e = as(k); e < as(k + 1); ++e) {
+          int j = ad(e);
+          int cj = col(j);
+          if (cj < 0) {
+            if (pr(j) > pr(k) || (pr(j) == pr(k) && j > k)) return;  // a neighbour goes first
+          } else if (cj < 64) {
+            used |= 1ull << cj;
+          }
+        }
+        int pick = 0;
+        while (pick < 64 && (used >> pick & 1ull)) ++pick;
+        if (pick == 64) {  // more than 64 colours around: search beyond the mask
+          for (pick = 64;; ++pick) {
+            bool taken = false;
+            for (int e = as(k); e < as(k + 1) && !taken; ++e) taken = col(ad(e)) == pick;
+            if (!taken) break;
+          }
+        }
+        nx(k) = pick;
+      });
+      int remaining = 0, top = 0;
+      Kokkos::parallel_reduce(
+          "Colouring::commit", range_t(0, n),
+          KOKKOS_LAMBDA(int k, int& r, int& mx) {
+            col(k) = nx(k);
+            if (nx(k) < 0) ++r;
+            if (nx(k) > mx) mx = nx(k);
+          },
+          remaining, Kokkos::Max<int>(top));
+      left = remaining;
+      ncolours = std::max(ncolours, top + 1);
+    }
+    if (!keep) fresh_colours_ = ncolours;
+    group(c);
+    remember(c);
+  }
+
+  // The last colouring by key (sorted), part of the checkpoint: an incremental colouring
+  // depends on it, so a restart needs it to continue bit for bit.
+  key_v prev_key_;
+  int_v prev_colour_;
+  int prev_n_ = 0;
+  int fresh_colours_ = 0;  // colours of the last colouring from scratch
+
+ private:
+  void remember(const Contacts& c) {
+    if (int(prev_key_.extent(0)) < c.n) {
+      prev_key_ = key_v("Colouring::prev_key", c.capacity);
+      prev_colour_ = int_v("Colouring::prev_colour", c.capacity);
+    }
+    auto r = Kokkos::make_pair(0, c.n);
+    Kokkos::deep_copy(Kokkos::subview(prev_key_, r), Kokkos::subview(c.key, r));
+    Kokkos::deep_copy(Kokkos::subview(prev_colour_, r), Kokkos::subview(c.colour, r));
+    prev_n_ = c.n;
+  }
+
+  // Conflict graph in compressed rows: the other contacts of each uncoloured contact's
+  // movable bodies (a kept colour needs no neighbours).
+  int build_graph(const Bodies& b, const Contacts& c, const Incidence& inc) {
+    if (int(adj_start.extent(0)) < c.n + 1) adj_start = int_v("Colouring::adj_start", c.capacity + 1);
+    auto as = adj_start;
+    auto cb = c.body;
+    auto flags = b.flags;
+    auto st = inc.start, li = inc.list;
+    auto col = c.colour;
+    auto movable = KOKKOS_LAMBDA(int body) { return body >= 0 && !(flags(body) & kFixed); };
+    Kokkos::parallel_for("Colouring::degree", range_t(0, c.n), KOKKOS_LAMBDA(int k) {
+      int deg = 0;
+      if (col(k) >= 0) {
+        as(k + 1) = 0;
+        return;
+      }
+      for (int side = 0; side < 2; ++side) {
+        int bd = cb(k, side);
+        if (movable(bd)) deg += st(bd + 1) - st(bd) - 1;
+      }
+      as(k + 1) = deg;
+    });
+    int total = 0;
+    const int n = c.n;
+    Kokkos::parallel_scan(
+        "Colouring::offsets", range_t(0, n + 1),
+        KOKKOS_LAMBDA(int k, int& acc, bool final) {
+          if (k > 0) acc += as(k);
+          if (final) as(k) = acc;
+        },
+        total);
+    if (int(adj.extent(0)) < total) adj = int_v("Colouring::adj", total + total / 2 + 16);
+    auto ad = adj;
+    Kokkos::parallel_for("Colouring::fill", range_t(0, n), KOKKOS_LAMBDA(int k) {
+      if (col(k) >= 0) return;
+      int w = as(k);
+      for (int side = 0; side < 2; ++side) {
+        int bd = cb(k, side);
+        if (!movable(bd)) continue;
+        for (int e = st(bd); e < st(bd + 1); ++e)
+          if (li(e) != k) ad(w++) = li(e);
+      }
+    });
+    return total;
+  }
+
+  // Contacts grouped by colour. The order inside a colour does not change the sweep.
+  void group(const Contacts& c) {
+    if (int(colour_start.extent(0)) < ncolours + 1) colour_start = int_v("Colouring::colour_start", ncolours + 1);
+    if (int(order.extent(0)) < c.n) order = int_v("Colouring::order", c.n + c.n / 2 + 1);
+    if (int(count_.extent(0)) < ncolours) count_ = int_v("Colouring::count", 2 * ncolours);
+    auto count = count_;
+    Kokkos::deep_copy(count, 0);
+    auto col = c.colour;
+    Kokkos::parallel_for("Colouring::count", range_t(0, c.n), KOKKOS_LAMBDA(int k) {
+      Kokkos::atomic_increment(&count(col(k)));
+    });
+    auto cs = colour_start;
+    const int nc = ncolours;
+    int total = 0;
+    Kokkos::parallel_scan(
+        "Colouring::colour_offsets", range_t(0, nc),
+        KOKKOS_LAMBDA(int k, int& acc, bool final) {
+          if (final) cs(k) = acc;
+          acc += count(k);
+          if (final && k == nc - 1) cs(nc) = acc;
+        },
+        total);
+    Kokkos::deep_copy(count, 0);
+    auto ord = order;
+    Kokkos::parallel_for("Colouring::group", range_t(0, c.n), KOKKOS_LAMBDA(int k) {
+      ord(cs(col(k)) + Kokkos::atomic_fetch_add(&count(col(k)), 1)) = k;
+    });
+  }
+};
+
+}  // namespace talus

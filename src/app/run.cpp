@@ -1,0 +1,197 @@
+// run_deck: output folder, banner, scene dispatch, summary, plots.
+#include "app/run.hpp"
+
+#include <hdf5.h>
+#include <mpi.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "app/cli.hpp"
+#include "sim/diagnostics.hpp"
+#include "core/model.hpp"
+#include "sim/simulation.hpp"
+
+namespace talus {
+
+namespace {
+
+std::string plot_script() {
+  // Installed next to the binary's prefix, or the source tree's copy.
+  for (std::string p : {std::string(TALUS_SOURCE_DIR) + "/tools/talus_plot.py"})
+    if (std::filesystem::exists(p)) return p;
+  return "";
+}
+
+// The largest interpenetration measured from the positions since the energy reference
+// (the release of a column), in units of the smallest diameter; past run/overlap_report,
+// where it was, in summary.json and in the log.
+void summarise_overlap(Simulation& sim) {
+  auto& s = sim.out.summary();
+  const double d = sim.engine.disks.n > 0 ? 2 * sim.engine.r_min : 0.0;
+  const double rel = d > 0 ? sim.overlap_since / d : 0.0, limit = sim.deck.num("run/overlap_report");
+  const bool exceeded = limit > 0 && rel > limit;
+  s.set("overlap.max", sim.overlap_since);
+  s.set("overlap.max_over_d", rel);
+  s.set("overlap.report_over_d", limit);
+  s.set("overlap.exceeded", exceeded ? 1.0 : 0.0);
+  if (!exceeded) return;
+  const auto& at = sim.overlap_at;
+  s.set("overlap.time", at.time);
+  s.set("overlap.step", double(at.step));
+  s.set("overlap.grain_a", double(at.a));
+  s.set("overlap.grain_b", double(at.b));
+  s.set_array("overlap.position", {at.x, at.y});
+  std::ostringstream os;
+  os.precision(4);
+  os << "warning: interpenetration above run/overlap_report: the largest overlap measured from the positions is "
+     << sim.overlap_since << " m = " << rel << " d (report above " << limit << " d), at t = " << at.time << " s (step "
+     << at.step << "), between " << (at.a < 0 ? std::string("a wall") : "grain " + std::to_string(at.a))
+     << " and grain " << at.b << " at (" << at.x << ", " << at.y << ") m";
+  sim.out.log(os.str());
+}
+
+// The energy balance from the reference on; E_d below -1e-6 E_p(0) (energy injected by the
+// scheme) is reported with its time, in summary.json and in the log.
+void summarise_energy(Simulation& sim) {
+  if (!sim.has_e0) return;
+  auto& s = sim.out.summary();
+  const double rel = sim.ep0 != 0 ? sim.ed_min / std::fabs(sim.ep0) : 0.0;
+  s.set("energy.E0", sim.e0);
+  s.set("energy.Ep0", sim.ep0);
+  s.set("energy.Ed_final", sim.ed_last);
+  s.set("energy.Ed_min", sim.ed_min);
+  s.set("energy.Ed_min_over_Ep0", rel);
+  s.set("energy.M0", sim.m0);
+  // Mass kept or removed, against the mass at the reference (0 when nothing is lost).
+  s.set("removal.mass_balance", sim.m0 > 0 ? (energies(sim.engine).mass + sim.removed_mass) / sim.m0 - 1 : 0.0);
+  const bool injected = rel < -1e-6;
+  s.set("energy.injected", injected ? 1.0 : 0.0);
+  if (!injected) return;
+  s.set("energy.Ed_min_time", sim.ed_min_time);
+  std::ostringstream os;
+  os.precision(4);
+  os << "warning: energy injected: the dissipated energy E_d fell to " << sim.ed_min << " J/m = " << rel
+     << " E_p(0) at t = " << sim.ed_min_time << " s (below -1e-6 E_p(0))";
+  sim.out.log(os.str());
+}
+
+void summarise_engine(Simulation& sim) {
+  auto& s = sim.out.summary();
+  s.set("time", sim.time);
+  s.set("steps", double(sim.step));
+  s.set("grains", double(sim.engine.bodies.n));
+  s.set("disks", double(sim.engine.disks.n));
+  s.set("nscd.total_iterations", double(sim.total_iterations));
+  s.set("nscd.mean_iterations", sim.total_steps_solved ? double(sim.total_iterations) / sim.total_steps_solved : 0.0);
+  s.set("nscd.max_iterations_seen", double(sim.max_iterations_seen));
+  s.set("nscd.max_penetration", sim.max_penetration);
+  s.set("nscd.max_contacts", double(sim.max_contacts));
+  s.set("nscd.splits", double(sim.total_splits));
+  s.set("nscd.unconverged_steps", double(sim.unconverged_steps));
+  s.set("nscd.cycles", double(sim.cycles));
+  s.set("nscd.projected_contacts", double(sim.projected));
+  s.set("nscd.worst_unconverged_error", sim.worst_error);
+  s.set("nscd.max_overlap", sim.max_overlap);
+  const auto& tm = sim.engine.timers;
+  s.set("nscd.detect_seconds", tm.detect);
+  s.set("nscd.detections", double(tm.detections));
+  s.set("nscd.solve_seconds", tm.solve);
+  s.set("nscd.sweep_seconds", tm.sweep);
+  s.set("nscd.contact_updates", tm.contact_updates);
+  s.set("run.stepping_seconds", sim.stepping_seconds);
+  s.set("run.steps_this_invocation", double(sim.steps_run));
+  auto e = energies(sim.engine);
+  s.set("final.ep", e.ep);
+  s.set("final.ek", e.ek());
+  s.set("final.mass", e.mass);
+  summarise_overlap(sim);
+  summarise_energy(sim);
+  s.set("removal.grains", double(sim.removed));
+  s.set("removal.mass", sim.removed_mass);
+  s.set("removal.energy", sim.removed_energy);
+  s.set("state_hash", state_hash(sim.engine));
+}
+
+// --restart resumes a checkpoint: a missing or unreadable one is bad input, answered
+// before anything is written (HDF5's own error stack is silenced for the probe).
+void check_restart(const std::string& dir) {
+  const std::string p = dir + "/checkpoint.h5";
+  if (!std::filesystem::is_regular_file(p))
+    throw DeckError("--restart: no checkpoint " + p + " (run without --restart to start afresh)");
+  H5E_auto2_t report = nullptr;
+  void* report_data = nullptr;
+  H5Eget_auto2(H5E_DEFAULT, &report, &report_data);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  H5Eset_auto2(H5E_DEFAULT, report, report_data);
+  if (f < 0)
+    throw DeckError("--restart: " + p + " is not a readable HDF5 checkpoint (corrupt, truncated or not talus')");
+  H5Fclose(f);
+}
+
+}  // namespace
+
+int run_deck(const Deck& deck, const RunOptions& opt) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  std::string dir = opt.out.empty() ? "out/" + deck.name : opt.out;
+  if (opt.restart) check_restart(dir);
+  Output out(dir, rank == 0, opt.quiet);
+  out.write("deck.yaml", deck_to_yaml(deck));
+  std::istringstream banner(version_text());
+  for (std::string line; std::getline(banner, line);) out.log(line);
+  out.log("deck: " + deck.file + "  output: " + dir);
+  for (const auto& w : unused_sections(deck)) {
+    out.log("warning: " + w);
+    if (rank == 0 && opt.quiet) std::cerr << "talus: warning: " << w << "\n";  // seen even when quiet
+  }
+  install_signal_handlers();
+  auto t0 = std::chrono::steady_clock::now();
+  int rc = 0;
+  const std::string kind = deck.text("scene/kind");
+  out.summary().set("deck", deck.file);
+  out.summary().set("scene", kind);
+  if (kind == "fluid") {
+    fluid::run_case(deck, out);
+  } else {
+    Simulation sim(deck, out);
+    try {
+      rc = kind == "bodies" ? run_bodies(sim, opt.restart) : run_column(sim, opt.restart);
+    } catch (const BlowUp& e) {
+      out.log(std::string("error: ") + e.what());
+      if (rank == 0) std::cerr << "talus: error: " << e.what() << "\n";  // also when --quiet
+      summarise_engine(sim);
+      out.summary().set("status", "blow-up");
+      out.flush();
+      return 1;
+    }
+    summarise_engine(sim);
+    if (rc == 3) out.summary().set("status", "interrupted");
+  }
+  report_built(out);
+  double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.summary().set("wall_seconds", wall);
+  if (!out.summary().has("status")) out.summary().set("status", "done");
+  out.log("loop time " + std::to_string(wall) + " s");
+  out.flush();
+  if (rc == 0 && deck.flag("run/plot") && rank == 0) rc = run_plot(dir);
+  return rc;
+}
+
+int run_plot(const std::string& dir) {
+  std::string script = plot_script();
+  if (script.empty()) throw std::runtime_error("tools/talus_plot.py not found");
+  if (!std::filesystem::exists(dir + "/series.csv"))
+    throw DeckError("plot: " + dir + " has no series.csv (not a talus run folder)");
+  // Debian's matplotlib lives under /usr/bin/python3, which may not be first on PATH.
+  std::string py = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  std::string cmd = py + " '" + script + "' '" + dir + "'";
+  int rc = std::system(cmd.c_str());
+  return rc == 0 ? 0 : 1;
+}
+
+}  // namespace talus

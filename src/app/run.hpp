@@ -1,0 +1,36 @@
+#pragma once
+// Running decks: the scene kinds, plots and sweeps.
+#include <string>
+#include <vector>
+
+#include "core/deck.hpp"
+#include "io/output.hpp"
+
+namespace talus {
+
+struct RunOptions {
+  std::string deck;
+  std::string out;  // default out/<deck name>
+  std::vector<std::string> overrides;
+  bool restart = false;
+  bool quiet = false;
+};
+
+int run_deck(const Deck& deck, const RunOptions& opt);
+int run_plot(const std::string& dir);
+int run_sweep(const RunOptions& opt, const std::vector<std::string>& grids);
+
+class Simulation;
+// Scene kinds (scene/kind).
+int run_bodies(Simulation& sim, bool restart);
+int run_column(Simulation& sim, bool restart);
+// x of the far end of a column's floor: column/floor_length past the gate, or L0 (2 + 3 a).
+double column_floor_end(const Deck& deck);
+// Removes the movable grains whose centre is below y_out (column/open_end), with their
+// entries of the reference positions (src/scenes/column/removal.cpp).
+void remove_fallen(Simulation& sim, double y_out, std::vector<double>& x_ref, std::vector<double>& y_ref);
+namespace fluid {
+void run_case(const Deck& deck, Output& out);
+}
+
+}  // namespace talus

@@ -1,0 +1,92 @@
+#pragma once
+// Decks: YAML read with Teuchos, validated against one schema (types, ranges,
+// enumerations, defaults, one line of documentation per key).
+#include <Teuchos_ParameterList.hpp>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace talus {
+
+enum class KeyType { Bool, Int, Double, String, Array, List, Free };
+
+// One key of the schema. `path` is slash-separated; a "*" segment matches any name
+// (named items such as scene/bodies/<name>/x). A List marked optional is filled with
+// defaults only when the deck has it (a dry deck has no fluid section).
+struct KeySpec {
+  std::string path;
+  KeyType type = KeyType::Double;
+  std::string def;  // default as text ("" for required keys of named items)
+  std::string doc;
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  std::vector<std::string> choices;
+  int length = -1;  // Array: required length, -1 for any
+  bool optional = false;
+};
+
+class Schema {
+ public:
+  KeySpec& add(KeySpec k);
+  KeySpec& num(const std::string& path, double def, const std::string& doc,
+               double lo = -std::numeric_limits<double>::infinity(),
+               double hi = std::numeric_limits<double>::infinity());
+  KeySpec& integer(const std::string& path, int def, const std::string& doc, int lo, int hi);
+  KeySpec& flag(const std::string& path, bool def, const std::string& doc);
+  KeySpec& text(const std::string& path, const std::string& def, const std::string& doc,
+                std::vector<std::string> choices = {});
+  KeySpec& array(const std::string& path, const std::string& def, const std::string& doc,
+                 int length = -1);
+  KeySpec& section(const std::string& path, const std::string& doc, bool optional = false);
+  KeySpec& free(const std::string& path, const std::string& doc);  // passed through as is
+
+  const KeySpec* find(const std::string& path) const;  // matches "*" segments
+  const std::vector<KeySpec>& keys() const { return keys_; }
+  std::vector<std::string> children(const std::string& parent) const;
+
+ private:
+  std::vector<KeySpec> keys_;
+};
+
+// The one schema of talus; modules add their keys in register functions.
+const Schema& schema();
+void register_run_schema(Schema& s);
+void register_grain_schema(Schema& s);
+void register_fluid_schema(Schema& s);
+
+// A bad deck: the message names the deck file, the key path and what was expected.
+struct DeckError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Deck {
+  std::string file;
+  std::string name;  // file stem
+  Teuchos::RCP<Teuchos::ParameterList> root;  // validated, defaults filled
+
+  bool has(const std::string& path) const;
+  double num(const std::string& path) const;
+  int integer(const std::string& path) const;
+  bool flag(const std::string& path) const;
+  std::string text(const std::string& path) const;
+  std::vector<double> array(const std::string& path) const;
+  const Teuchos::ParameterList& list(const std::string& path) const;
+  std::vector<std::string> names(const std::string& path) const;  // sublist names in order
+};
+
+// Reads, applies --set overrides ("a/b=value"), validates, fills defaults.
+// Checks across keys that the schema cannot express (src/coupling/immersed.cpp); throws DeckError.
+void check_scene(const Deck& deck);
+
+// Throws DeckError.
+Deck load_deck(const std::string& file, const std::vector<std::string>& overrides = {});
+Deck load_deck_text(const std::string& yaml, const std::string& label,
+                    const std::vector<std::string>& overrides = {});
+
+// The resolved deck as YAML (defaults filled).
+std::string deck_to_yaml(const Deck& d);
+// The full schema as a commented YAML deck: `talus defaults`.
+std::string schema_to_yaml();
+
+}  // namespace talus

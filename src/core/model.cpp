@@ -1,0 +1,62 @@
+// What a run models (see model.hpp).
+#include "core/model.hpp"
+
+namespace talus {
+
+Built& built() {
+  static Built b;
+  return b;
+}
+
+void report_built(Output& out) {
+  const Built& b = built();
+  auto& s = out.summary();
+  s.set("model.grain_engines", double(b.grain_engines));
+  s.set("model.meshes", double(b.meshes));
+  s.set("model.fluid_solvers", double(b.fluid_solvers));
+  s.set("model.couplers", double(b.couplers));
+  out.log("built: " + std::to_string(b.grain_engines) + " grain engine(s), " + std::to_string(b.meshes) +
+          " mesh(es), " + std::to_string(b.fluid_solvers) + " fluid solver(s), " + std::to_string(b.couplers) +
+          " coupler(s)");
+}
+
+namespace {
+
+// True when `given` holds a value that `defaults` does not (a key set away from its default).
+bool differs(const Teuchos::ParameterList& given, const Teuchos::ParameterList& defaults) {
+  for (auto it = given.begin(); it != given.end(); ++it) {
+    const std::string& name = given.name(it);
+    const auto& e = given.entry(it);
+    if (!defaults.isParameter(name)) return true;
+    if (e.isList()) {
+      if (!defaults.isSublist(name) || differs(given.sublist(name), defaults.sublist(name))) return true;
+    } else if (!(e.getAny(false) == defaults.getEntry(name).getAny(false))) {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<std::string> unused_sections(const Deck& deck) {
+  const std::string kind = deck.text("scene/kind");
+  // What each scene reads besides run/ and scene/kind (docs/scenes.md).
+  std::vector<std::string> unused;
+  if (kind == "column") unused = {"scene/bodies", "scene/walls"};
+  if (kind == "bodies") unused = {"column", "fluid"};
+  if (kind == "fluid") unused = {"physics", "nscd", "column", "scene/bodies", "scene/walls"};
+  // Sections always filled with defaults count only when the deck changed a value (a
+  // resolved deck.yaml holds every section); optional ones and named items when present.
+  const Deck defaults = load_deck_text("talus:\n  run:\n    title: ''\n", "(defaults)");
+  std::vector<std::string> out;
+  for (const auto& s : unused) {
+    if (!deck.has(s)) continue;
+    if (defaults.has(s) && !differs(deck.list(s), defaults.list(s))) continue;
+    if (deck.list(s).numParams() == 0) continue;
+    out.push_back("deck " + deck.file + ": section '" + s + "' is not used by a '" + kind + "' scene (ignored)");
+  }
+  return out;
+}
+
+}  // namespace talus

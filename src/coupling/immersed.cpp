@@ -1,0 +1,178 @@
+// The fluid of an immersed column (see immersed.hpp).
+#include "coupling/immersed.hpp"
+
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "fluid/fluid_config.hpp"
+#include "fluid/linear_solver.hpp"
+#include "app/run.hpp"
+
+namespace talus {
+
+// An immersed column: the tank holds the column and its floor, one fluid step per k grain steps.
+void check_scene(const Deck& deck) {
+  if (deck.has("fluid")) fluid::check_fluid(deck);
+  if (deck.text("scene/kind") != "column" || !deck.has("fluid")) return;
+  auto bad = [&](const std::string& key, const std::string& why) {
+    throw DeckError("deck " + deck.file + ": " + key + ": " + why);
+  };
+  if (deck.text("fluid/case") != "none") bad("fluid/case", "an immersed column needs case 'none'");
+  if (deck.text("fluid/mesh/type") != "rectangle") bad("fluid/mesh/type", "an immersed column needs a rectangle tank");
+  if (deck.flag("column/open_end")) bad("column/open_end", "grains leaving the tank are removed in dry columns only");
+  if (deck.flag("fluid/steady")) bad("fluid/steady", "an immersed column is time dependent");
+  if (deck.num("physics/density") <= deck.num("fluid/density"))
+    bad("fluid/density", "must be below physics/density (grains that do not sink make no column)");
+  if (deck.num("fluid/dt") < deck.num("nscd/dt") * (1 - 1e-9))
+    bad("fluid/dt", "must be at least nscd/dt (one fluid step per k grain steps)");
+  const double floor_end = column_floor_end(deck);
+  const double H0 = deck.num("column/aspect_ratio") * deck.num("column/width");
+  auto o = deck.array("fluid/mesh/origin"), s = deck.array("fluid/mesh/size");
+  if (o[0] > 1e-12 || o[1] > 1e-12 || o[0] + s[0] < floor_end * (1 - 1e-9) || o[1] + s[1] < 1.2 * H0)
+    bad("fluid/mesh/size", "the tank [origin, origin + size] must cover the floor [0, " + std::to_string(floor_end) +
+                               "] m and 1.2 H0 = " + std::to_string(1.2 * H0) + " m of height");
+}
+
+ImmersedFluid::ImmersedFluid(const Deck& deck, Output& out, double floor_end, double column_top, long release_step)
+    : out_(out), release_step_(release_step) {
+  fluid::FluidConfig cfg = fluid::config_from_deck(deck);
+  // The fluid feels the grains' gravity: buoyancy comes from its hydrostatic pressure.
+  auto g = deck.array("physics/gravity");
+  cfg.gravity[0] = g[0];
+  cfg.gravity[1] = g[1];
+  solver_ = std::make_unique<fluid::FluidSolver>(cfg, MPI_COMM_WORLD);
+  const double top = cfg.mesh.origin[1] + cfg.mesh.size[1], rho_f = cfg.density;
+  solver_->set_state([&](double x, double y, double* vp) {
+    vp[0] = vp[1] = 0.0;
+    vp[2] = rho_f * (g[0] * x + g[1] * (y - top));  // p = 0 on the top
+  });
+  CouplingParams cp;
+  cp.rho = rho_f;
+  cp.eta = cfg.viscosity;
+  cp.phi_min = deck.num("fluid/porosity_min");
+  coupler_ = std::make_unique<Coupler>(solver_->mesh(), cp);
+  auto area = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), coupler_->mesh().node_area);
+  node_area_.assign(area.data(), area.data() + area.extent(0));  // for E_kf at every series row
+  every_ = std::max(1, int(std::lround(cfg.dt / deck.num("nscd/dt"))));
+  fluid_dt_ = every_ * deck.num("nscd/dt");
+  writer_ = std::make_unique<fluid::SnapshotWriter>(out);
+  out.log("immersed: fluid rho_f = " + std::to_string(rho_f) + " kg/m^3, eta = " + std::to_string(cfg.viscosity) +
+          " Pa s, " + std::to_string(solver_->mesh().num_nodes()) + " nodes, one fluid step of " +
+          std::to_string(fluid_dt_) + " s every " + std::to_string(every_) + " grain steps; tank to x = " +
+          std::to_string(cfg.mesh.origin[0] + cfg.mesh.size[0]) + " m (floor " + std::to_string(floor_end) +
+          " m), column top " + std::to_string(column_top) + " m");
+}
+
+void ImmersedFluid::before_step(Engine& e, long step) {
+  if ((step - release_step_) % every_ != 0) return;
+  // Porosity and forces from the grains now and the fluid of the last step; the fluid
+  // then advances with them, and the grain steps until the next one hold the forces.
+  auto cs = coupler_->exchange(*solver_, e.bodies, e.disks);
+  if (cs.clamped > max_clamped_) {
+    out_.log("immersed: porosity clamped to fluid/porosity_min at " + std::to_string(cs.clamped) + " nodes");
+    max_clamped_ = cs.clamped;
+  }
+  max_outside_ = std::max(max_outside_, long(cs.outside));
+  auto st = solver_->step(fluid_dt_);
+  ++fluid_steps_;
+  newton_its_ += st.iterations;
+  linear_its_ += st.linear_iterations;
+  if (!st.converged) {
+    if (unconverged_ == 0)
+      out_.log("immersed: fluid step " + std::to_string(fluid_steps_) + " did not converge (|R| " +
+               std::to_string(st.residual) + "); see fluid/nonlinear");
+    ++unconverged_;
+  }
+}
+
+double ImmersedFluid::kinetic_energy() const {
+  const auto sol = solver_->gather_solution();
+  const auto phi = solver_->gather_porosity();
+  double ek = 0;
+  for (size_t n = 0; n < phi.size(); ++n) {
+    const double vx = sol[3 * n], vy = sol[3 * n + 1];
+    ek += 0.5 * density() * (vx * vx + vy * vy) / phi[n] * node_area_[n];
+  }
+  return ek;
+}
+
+namespace {
+std::vector<double> read_all(const h5::File& f, const std::string& name) {
+  size_t n = 1;
+  for (auto d : f.dims(name)) n *= d;
+  std::vector<double> v(n);
+  if (n) f.read(name, v.data());
+  return v;
+}
+}  // namespace
+
+std::vector<std::pair<const char*, long*>> ImmersedFluid::counters() {
+  return {{"fluid.steps", &fluid_steps_},         {"fluid.nonlinear_iterations", &newton_its_},
+          {"fluid.linear_iterations", &linear_its_}, {"fluid.unconverged_steps", &unconverged_},
+          {"fluid.max_clamped_nodes", &max_clamped_}, {"fluid.max_disks_outside", &max_outside_}};
+}
+
+void ImmersedFluid::save(h5::File* f) {
+  const auto st = solver_->gather_state();
+  const auto times = writer_->times();
+  if (!f) return;
+  const hsize_t nn = st.porosity.size();
+  int ranks = 1;
+  MPI_Comm_size(solver_->comm(), &ranks);
+  f->group("fluid");
+  f->attr("fluid.nodes", double(nn));
+  f->attr("fluid.ranks", double(ranks));
+  f->attr("fluid.time", st.time);
+  f->attr("fluid.release_step", double(release_step_));
+  for (auto [name, v] : counters()) f->attr(name, double(*v));
+  f->write("fluid/solution", st.solution.data(), {nn, 3});
+  f->write("fluid/porosity", st.porosity.data(), {nn});
+  f->write("fluid/porosity_old", st.porosity_old.data(), {nn});
+  if (!st.projection.empty()) f->write("fluid/projection", st.projection.data(), {nn, 3});
+  f->write("fluid/snapshot_times", times.data(), {times.size()});
+}
+
+void ImmersedFluid::restore(const h5::File& f) {
+  const long long nn = solver_->mesh().num_nodes();
+  if (f.attr_num("fluid.nodes") != double(nn))
+    throw DeckError("--restart: the checkpoint holds the fluid of a mesh of " +
+                    std::to_string(long(f.attr_num("fluid.nodes"))) + " nodes, the deck's has " +
+                    std::to_string(nn) + " (fluid/mesh changed): rerun the deck");
+  int ranks = 1;
+  MPI_Comm_size(solver_->comm(), &ranks);
+  if (f.attr_num("fluid.ranks") != ranks)
+    out_.log("immersed: checkpoint written on " + std::to_string(long(f.attr_num("fluid.ranks"))) +
+             " rank(s), resumed on " + std::to_string(ranks) + ": it continues, but not bit for bit");
+  fluid::FluidSolver::State st;
+  st.time = f.attr_num("fluid.time");
+  st.solution = read_all(f, "fluid/solution");
+  st.porosity = read_all(f, "fluid/porosity");
+  st.porosity_old = read_all(f, "fluid/porosity_old");
+  if (f.exists("fluid/projection")) st.projection = read_all(f, "fluid/projection");
+  solver_->restore_state(st);
+  release_step_ = long(f.attr_num("fluid.release_step"));
+  for (auto [name, v] : counters()) *v = long(f.attr_num(name));
+  writer_->resume(read_all(f, "fluid/snapshot_times"));
+}
+
+void ImmersedFluid::snapshot(double time) { writer_->write(*solver_, time); }
+
+void ImmersedFluid::summarise(Summary& s) {
+  s.set("fluid.nodes", double(solver_->mesh().num_nodes()));
+  s.set("fluid.dt", fluid_dt_);
+  for (auto [name, v] : counters()) s.set(name, double(*v));
+  s.set("fluid.final_ek", kinetic_energy());
+  // FNV-1a of the velocity, pressure and porosity bits: what the restart test compares.
+  unsigned long long h = 1469598103934665603ull;
+  for (const auto& field : {solver_->gather_solution(), solver_->gather_porosity()}) {
+    const auto* b = reinterpret_cast<const unsigned char*>(field.data());
+    for (size_t i = 0; i < field.size() * sizeof(double); ++i) h = (h ^ b[i]) * 1099511628211ull;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%016llx", h);
+  s.set("fluid.state_hash", std::string(buf));
+}
+
+}  // namespace talus

@@ -1,0 +1,56 @@
+#pragma once
+// The fluid of an immersed column: built at the release (the sample is made dry, so dry
+// and immersed runs start from identical columns), then one fluid step every k grain
+// steps with the coupling forces held in between (explicit coupling, physics.md).
+// Only a column deck with a `fluid` section builds one: a dry column has no mesh.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "coupling/coupler.hpp"
+#include "core/deck.hpp"
+#include "grains/engine.hpp"
+#include "fluid/fluid_output.hpp"
+#include "fluid/fluid_solver.hpp"
+#include "io/h5.hpp"
+#include "io/output.hpp"
+
+namespace talus {
+
+class ImmersedFluid {
+ public:
+  // Builds the mesh, the solver (fluid at rest, hydrostatic) and the coupler; the tank
+  // was checked against the column when the deck was loaded (check_scene).
+  ImmersedFluid(const Deck& deck, Output& out, double floor_end, double column_top, long release_step);
+
+  // Before grain step `step` (Simulation::step): a fluid step when due, every k grain
+  // steps counted from the release.
+  void before_step(Engine& e, long step);
+  // Checkpoint: the solver's state, the release step (the phase of the fluid steps) and
+  // the counters of the summary. save is collective (the fields are gathered); `f` is
+  // null on the ranks that do not write. restore takes each rank's owned slice.
+  void save(h5::File* f);
+  void restore(const h5::File& f);
+  static bool in_checkpoint(const h5::File& f) { return f.exists("fluid"); }
+  double kinetic_energy() const;  // E_kf = 1/2 rho_f sum v_n^2 A_n / phi_n (per unit depth)
+  void snapshot(double time);
+  void summarise(Summary& s);
+  double density() const { return solver_->config().density; }
+
+ private:
+  Output& out_;
+  std::unique_ptr<fluid::FluidSolver> solver_;
+  std::unique_ptr<Coupler> coupler_;
+  std::unique_ptr<fluid::SnapshotWriter> writer_;
+  int every_ = 1;        // grain steps per fluid step
+  double fluid_dt_ = 0;  // = every_ x grain dt
+  long release_step_ = 0;
+  long fluid_steps_ = 0, newton_its_ = 0, linear_its_ = 0, unconverged_ = 0;
+  long max_clamped_ = 0, max_outside_ = 0;
+  // The counters above by checkpoint name.
+  std::vector<std::pair<const char*, long*>> counters();
+  std::vector<double> node_area_;  // lumped nodal areas, host copy
+};
+
+}  // namespace talus

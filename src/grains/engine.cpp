@@ -1,0 +1,326 @@
+// The grain engine: building the state from specs and the Moreau-Jean step.
+#include "grains/engine.hpp"
+
+#include "grains/fclib.hpp"
+#include "core/model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace talus {
+
+Engine::Engine(const EngineSettings& s) : settings(s) { ++built().grain_engines; }
+
+void Engine::build(const std::vector<BodySpec>& specs, const std::vector<SegmentSpec>& segs) {
+  const int nb = int(specs.size());
+  int nd = 0;
+  for (const auto& b : specs) nd += int(b.radii.size());
+  bodies.n = nb;
+  bodies.q = vec3_v("Bodies::q", nb);
+  bodies.v = vec3_v("Bodies::v", nb);
+  bodies.v_free = vec3_v("Bodies::v_free", nb);
+  bodies.inv_mass = real_v("Bodies::inv_mass", nb);
+  bodies.inv_inertia = real_v("Bodies::inv_inertia", nb);
+  bodies.mass = real_v("Bodies::mass", nb);
+  bodies.inertia = real_v("Bodies::inertia", nb);
+  bodies.reach = real_v("Bodies::reach", nb);
+  bodies.flags = int_v("Bodies::flags", nb);
+  bodies.disk_begin = int_v("Bodies::disk_begin", nb + 1);
+  bodies.force = vec3_v("Bodies::force", nb);
+  disks.n = nd;
+  disks.body = int_v("Disks::body", nd);
+  disks.offset = vec2_v("Disks::offset", nd);
+  disks.radius = real_v("Disks::radius", nd);
+  disks.material = int_v("Disks::material", nd);
+  disks.x = vec2_v("Disks::x", nd);
+  disks.force = vec2_v("Disks::force", nd);
+
+  auto q = Kokkos::create_mirror_view(bodies.q);
+  auto v = Kokkos::create_mirror_view(bodies.v);
+  auto im = Kokkos::create_mirror_view(bodies.inv_mass);
+  auto ii = Kokkos::create_mirror_view(bodies.inv_inertia);
+  auto mass = Kokkos::create_mirror_view(bodies.mass);
+  auto inertia = Kokkos::create_mirror_view(bodies.inertia);
+  auto reach = Kokkos::create_mirror_view(bodies.reach);
+  auto flags = Kokkos::create_mirror_view(bodies.flags);
+  auto begin = Kokkos::create_mirror_view(bodies.disk_begin);
+  auto dbody = Kokkos::create_mirror_view(disks.body);
+  auto off = Kokkos::create_mirror_view(disks.offset);
+  auto rad = Kokkos::create_mirror_view(disks.radius);
+  auto mat = Kokkos::create_mirror_view(disks.material);
+  r_min = 1e300;
+  int d = 0;
+  for (int k = 0; k < nb; ++k) {
+    const auto& s = specs[k];
+    if (s.radii.empty()) throw std::invalid_argument("a body needs at least one disk");
+    // Disks touch along the body axis; mass, centre and inertia from the disks.
+    std::vector<double> pos(s.radii.size());
+    double m = 0, mx = 0;
+    for (size_t i = 0; i < s.radii.size(); ++i) {
+      pos[i] = i == 0 ? 0.0 : pos[i - 1] + s.radii[i - 1] + s.radii[i];
+      double mi = s.density * M_PI * s.radii[i] * s.radii[i];
+      m += mi;
+      mx += mi * pos[i];
+    }
+    double xc = mx / m, I = 0, rch = 0;
+    for (size_t i = 0; i < s.radii.size(); ++i) {
+      double mi = s.density * M_PI * s.radii[i] * s.radii[i], o = pos[i] - xc;
+      I += mi * (0.5 * s.radii[i] * s.radii[i] + o * o);
+      rch = std::max(rch, std::fabs(o) + s.radii[i]);
+    }
+    begin(k) = d;
+    for (size_t i = 0; i < s.radii.size(); ++i, ++d) {
+      dbody(d) = k;
+      off(d, 0) = pos[i] - xc;
+      off(d, 1) = 0;
+      rad(d) = s.radii[i];
+      mat(d) = s.material;
+      r_min = std::min(r_min, s.radii[i]);
+    }
+    q(k, 0) = s.x;
+    q(k, 1) = s.y;
+    q(k, 2) = s.angle;
+    v(k, 0) = s.vx;
+    v(k, 1) = s.vy;
+    v(k, 2) = s.frozen ? 0.0 : s.omega;
+    mass(k) = m;
+    inertia(k) = I;
+    reach(k) = rch;
+    flags(k) = (s.fixed ? kFixed : 0) | (s.frozen ? kRotationFrozen : 0);
+    im(k) = s.fixed ? 0.0 : 1.0 / m;
+    ii(k) = (s.fixed || s.frozen) ? 0.0 : 1.0 / I;
+  }
+  begin(nb) = d;
+  Kokkos::deep_copy(bodies.q, q);
+  Kokkos::deep_copy(bodies.v, v);
+  Kokkos::deep_copy(bodies.inv_mass, im);
+  Kokkos::deep_copy(bodies.inv_inertia, ii);
+  Kokkos::deep_copy(bodies.mass, mass);
+  Kokkos::deep_copy(bodies.inertia, inertia);
+  Kokkos::deep_copy(bodies.reach, reach);
+  Kokkos::deep_copy(bodies.flags, flags);
+  Kokkos::deep_copy(bodies.disk_begin, begin);
+  Kokkos::deep_copy(disks.body, dbody);
+  Kokkos::deep_copy(disks.offset, off);
+  Kokkos::deep_copy(disks.radius, rad);
+  Kokkos::deep_copy(disks.material, mat);
+
+  const int ns = int(segs.size());
+  segments.n = ns;
+  segments.ends = vec4_v("Segments::ends", ns);
+  segments.material = int_v("Segments::material", ns);
+  segments.active = int_v("Segments::active", ns);
+  segments.gate = int_v("Segments::gate", ns);
+  auto ends = Kokkos::create_mirror_view(segments.ends);
+  auto smat = Kokkos::create_mirror_view(segments.material);
+  auto act = Kokkos::create_mirror_view(segments.active);
+  auto gate = Kokkos::create_mirror_view(segments.gate);
+  for (int k = 0; k < ns; ++k) {
+    ends(k, 0) = segs[k].ax;
+    ends(k, 1) = segs[k].ay;
+    ends(k, 2) = segs[k].bx;
+    ends(k, 3) = segs[k].by;
+    smat(k) = segs[k].material;
+    act(k) = 1;
+    gate(k) = segs[k].gate;
+  }
+  Kokkos::deep_copy(segments.ends, ends);
+  Kokkos::deep_copy(segments.material, smat);
+  Kokkos::deep_copy(segments.active, act);
+  Kokkos::deep_copy(segments.gate, gate);
+
+  materials.n = 2;
+  materials.mu = real_v("Materials::mu", 4);
+  set_friction(settings.mu_grain, settings.mu_wall);
+
+  contacts = Contacts();
+  neighbours_.invalidate();
+  warm.n = 0;
+  refresh_disks(bodies, disks);
+}
+
+// Materials: 0 grain, 1 wall; the pair table is indexed by m_i * n + m_j.
+void Engine::set_friction(double mu_grain, double mu_wall) {
+  auto mu = Kokkos::create_mirror_view(materials.mu);
+  mu(0) = mu_grain;
+  mu(1) = mu(2) = mu(3) = mu_wall;
+  Kokkos::deep_copy(materials.mu, mu);
+}
+
+void Engine::set_rotation_frozen(bool frozen) {
+  auto flags = bodies.flags;
+  auto ii = bodies.inv_inertia, I = bodies.inertia;
+  auto v = bodies.v;
+  int changed = 0;
+  Kokkos::parallel_reduce("Engine::set_rotation_frozen", range_t(0, bodies.n), KOKKOS_LAMBDA(int k, int& n) {
+    if ((flags(k) & kFixed) || bool(flags(k) & kRotationFrozen) == frozen) return;
+    ++n;
+    if (frozen) {
+      flags(k) |= kRotationFrozen;
+      ii(k) = 0;
+      v(k, 2) = 0;
+    } else {
+      flags(k) &= ~kRotationFrozen;
+      ii(k) = 1.0 / I(k);
+    }
+  }, changed);
+  // The contact problem changed: no warm start across the switch. A call that changes
+  // nothing (a restart inside the frozen stage freezes again) keeps it, or the restart
+  // would not continue bit for bit.
+  if (changed > 0) warm.n = 0;
+}
+
+void Engine::set_segment_active(int k, bool active) {
+  auto sub = Kokkos::subview(segments.active, k);
+  Kokkos::deep_copy(sub, active ? 1 : 0);
+}
+
+// Impulses of contacts that persist (same key) seed the new solve, scaled to dt. Returns
+// the number of persisting contacts.
+int Engine::warm_start(double dt) {
+  auto R = contacts.impulse;
+  if (!settings.warm_start || warm.n == 0) {
+    Kokkos::deep_copy(Kokkos::subview(R, Kokkos::make_pair(0, contacts.n), Kokkos::ALL), 0.0);
+    return 0;
+  }
+  auto key = contacts.key, ok = warm.key;
+  auto oR = warm.impulse;
+  const int on = warm.n;
+  const double scale = dt / warm.dt;
+  int hits = 0;
+  Kokkos::parallel_reduce("Engine::warm_start", range_t(0, contacts.n), KOKKOS_LAMBDA(int k, int& nhit) {
+    const long long want = key(k);
+    const int lo = lower_bound(ok, on, want);
+    bool hit = lo < on && ok(lo) == want;
+    R(k, 0) = hit ? scale * oR(lo, 0) : 0.0;
+    R(k, 1) = hit ? scale * oR(lo, 1) : 0.0;
+    nhit += hit;
+  }, hits);
+  return hits;
+}
+
+// Largest overlap of the detected contacts, from the positions: -min(gap).
+double Engine::measured_overlap() const {
+  auto gap = contacts.gap;
+  double m = 0;
+  Kokkos::parallel_reduce(
+      "Engine::measured_overlap", range_t(0, contacts.n),
+      KOKKOS_LAMBDA(int k, double& o) {
+        if (-gap(k) > o) o = -gap(k);
+      },
+      Kokkos::Max<double>(m));
+  return m;
+}
+
+// One sub-step: detect, warm start, solve, integrate. A solve that reaches the cap is
+// redone as two sub-steps of dt/2 with tol/2 (up to max_splits levels), as the
+// reference codes do; past the last level it is accepted and counted.
+void Engine::substep(double dt, int level, StepStats& st) {
+  // Settings may change between steps (tests, stages): the solver reads them here.
+  NscdOptions& o = nscd_.opt;
+  o.solver = settings.solver;
+  o.tol = std::ldexp(settings.tol, -level);
+  o.max_iterations = settings.max_iterations;
+  o.relaxation = settings.relaxation;
+  o.omega = settings.omega;
+  o.alternate = settings.alternate_order;
+  o.alternate_after = settings.alternate_after;
+  o.check_every = settings.check_every;
+  o.active_set = settings.active_set;
+  o.active_fraction = settings.active_fraction;
+  o.stagnation_exit = settings.stagnation_exit;
+  o.cycle_exit = settings.cycle_exit;
+  o.fused = settings.fused_sweep;
+  o.incremental_colours = settings.incremental_colours;
+  Kokkos::Timer clock;
+  if (settings.skin > 0) {
+    const int before = neighbours_.rebuilds;
+    neighbours_.run(bodies, disks, segments, materials, settings.alert * r_min, settings.skin * r_min, contacts);
+    timers.detections += neighbours_.rebuilds - before;
+  } else {
+    detector_.run(bodies, disks, segments, materials, settings.alert * r_min, contacts);
+    ++timers.detections;
+  }
+  st.max_overlap = std::max(st.max_overlap, measured_overlap());
+  // The same contact keys as the last solve (sorted rows): the incidence lists and the
+  // colours depend on nothing else, so the solver keeps them.
+  const int persisting = warm_start(dt);
+  nscd_.same_topology = persisting == contacts.n && warm.n == contacts.n;
+  nscd_.keep_colours = warm.n > 0;  // no warm start across a rebuild: colour afresh too
+  const bool may_split = level < settings.max_splits;
+  if (may_split) {
+    if (int(v_start_.extent(0)) != bodies.n) v_start_ = vec3_v("Engine::v_start", bodies.n);
+    Kokkos::deep_copy(v_start_, bodies.v);
+  }
+  Kokkos::fence();
+  timers.detect += clock.seconds();
+  clock.reset();
+  st.nscd = nscd_.solve(bodies, contacts, dt);
+  Kokkos::fence();
+  timers.solve += clock.seconds();
+  timers.sweep += st.nscd.sweep_seconds;
+  timers.contact_updates += st.nscd.updates;
+  st.total_iterations += st.nscd.iterations;
+  st.cycles += st.nscd.cycled;
+  if (!export_path.empty()) {
+    write_fclib(export_path, *this, dt);
+    export_path.clear();
+  }
+  if (!st.nscd.converged && may_split) {
+    // Nothing moved yet: back to the sub-step's start velocity, then two halves.
+    Kokkos::deep_copy(bodies.v, v_start_);
+    ++st.splits;
+    ++st.substeps;
+    for (int half = 0; half < 2; ++half) {
+      sum_disk_forces(bodies, disks);
+      free_velocity(bodies, settings.gx, settings.gy, 0.5 * dt);
+      substep(0.5 * dt, level + 1, st);
+    }
+    return;
+  }
+  if (!st.nscd.converged) {
+    ++st.unconverged;
+    st.worst_error = std::max(st.worst_error, st.nscd.error);
+  }
+  clock.reset();
+  update_positions(bodies, dt);
+  if (settings.overlap_projection > 0)
+    st.projected += nscd_.project(bodies, contacts, dt, settings.overlap_projection * 2 * r_min, settings.projection_sweeps);
+  refresh_disks(bodies, disks);
+  Kokkos::fence();
+  timers.integrate += clock.seconds();
+  // Keep this step's impulses for the next warm start.
+  if (int(warm.key.extent(0)) < contacts.n) {
+    warm.key = key_v("Engine::old_key", contacts.capacity);
+    warm.impulse = vec2_v("Engine::old_impulse", contacts.capacity);
+  }
+  auto range = Kokkos::make_pair(0, contacts.n);
+  Kokkos::deep_copy(Kokkos::subview(warm.key, range), Kokkos::subview(contacts.key, range));
+  Kokkos::deep_copy(Kokkos::subview(warm.impulse, range, Kokkos::ALL),
+                    Kokkos::subview(contacts.impulse, range, Kokkos::ALL));
+  warm.n = contacts.n;
+  warm.dt = dt;
+}
+
+StepStats Engine::step(double dt) {
+  StepStats st;
+  sum_disk_forces(bodies, disks);
+  // Sub-steps so that no point moves more than a fraction of the smallest radius.
+  free_velocity(bodies, settings.gx, settings.gy, dt);
+  double vmax = max_point_speed(bodies, bodies.v_free);
+  int n = int(std::ceil(vmax * dt / (settings.substep_fraction * r_min)));
+  n = std::max(1, std::min(n, settings.max_substeps));
+  st.substeps = n;
+  const double h = dt / n;
+  for (int i = 0; i < n; ++i) {
+    if (i > 0 || n > 1) {
+      sum_disk_forces(bodies, disks);
+      free_velocity(bodies, settings.gx, settings.gy, h);
+    }
+    substep(h, 0, st);
+  }
+  return st;
+}
+
+}  // namespace talus

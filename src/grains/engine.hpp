@@ -1,0 +1,116 @@
+#pragma once
+// The grain engine: the state and one Moreau-Jean step, reading like the data path:
+// free velocity -> detect -> warm start -> colour -> NSCD sweeps -> integrate.
+#include <string>
+#include <vector>
+
+#include "kernels/grains/neighbours.hpp"
+#include "kernels/grains/nscd.hpp"
+#include "kernels/types.hpp"
+
+namespace talus {
+
+// A body as the scene describes it (host side): a line of disks.
+struct BodySpec {
+  double x = 0, y = 0, angle = 0;  // centre of mass, radians
+  double vx = 0, vy = 0, omega = 0;
+  std::vector<double> radii;       // disks along the line, touching
+  double density = 1840;
+  bool fixed = false, frozen = false;
+  int material = 0;
+};
+
+struct SegmentSpec {
+  double ax, ay, bx, by;
+  int material = 1;
+  bool gate = false;
+};
+
+struct EngineSettings {
+  double gx = 0, gy = -9.81;
+  double tol = 1e-6;
+  int max_iterations = 2000;
+  std::string solver = "gauss_seidel";
+  double relaxation = 0.3;        // Jacobi
+  double omega = 1.0;             // Gauss-Seidel over-relaxation
+  bool alternate_order = true;    // reverse the colour order every other iteration
+  int alternate_after = 20;       // ... once this many iterations did not converge
+  int check_every = 5;            // iterations between convergence checks
+  bool active_set = false;
+  double active_fraction = 0.1;
+  bool stagnation_exit = false;
+  bool cycle_exit = true;         // a solve locked in a cycle stops at once
+  bool fused_sweep = false;       // full iterations between checks in one launch
+  bool incremental_colours = true;   // persisting contacts keep their colours
+  int max_splits = 2;             // an unconverged step is redone as two of dt/2, tol/2
+  bool warm_start = true;
+  double alert = 0.5;            // fraction of the smallest radius
+  double skin = 0.5;             // neighbour-list skin, same unit (0: full detection each sub-step)
+  double overlap_projection = 0;  // fraction of the smallest diameter (0: off), kernels/grains/projection.hpp
+  int projection_sweeps = 100;
+  double substep_fraction = 0.125;
+  int max_substeps = 64;
+  double mu_grain = 0.9, mu_wall = 0.3;
+};
+
+struct StepStats {
+  NscdStats nscd;     // of the last sub-step; iterations summed over sub-steps
+  int substeps = 1;   // sub-steps solved and accepted (splits included)
+  int total_iterations = 0;  // over every solve, failed attempts included
+  int splits = 0;            // solves that failed and were redone as two halves
+  int unconverged = 0;       // sub-steps accepted at the cap after the last split
+  int cycles = 0;            // solves stopped in a cycle (cycle_exit)
+  int projected = 0;         // contacts pushed back to the overlap allowance (overlap_projection)
+  double worst_error = 0;    // their largest error (m)
+  double max_overlap = 0;    // largest overlap measured from the positions at detection (m)
+};
+
+class Engine {
+ public:
+  explicit Engine(const EngineSettings& s);
+  void build(const std::vector<BodySpec>& bodies, const std::vector<SegmentSpec>& segments);
+  StepStats step(double dt);  // one step, sub-stepped when grains move fast
+  void set_rotation_frozen(bool frozen);  // all movable bodies
+  void set_segment_active(int k, bool active);
+  void set_friction(double mu_grain, double mu_wall);  // grain-grain, grain-wall
+  // Rebuilds the engine from the bodies with gone[k] == 0, their state kept (grains that
+  // left the domain); walls keep their active flags; the warm start starts over.
+  void remove_bodies(const std::vector<char>& gone);
+  Colouring& colouring() { return nscd_.colouring; }  // its last colouring is checkpointed
+  const Colouring& colouring() const { return nscd_.colouring; }
+
+  Bodies bodies;
+  Disks disks;
+  Segments segments;
+  Materials materials;
+  Contacts contacts;
+  double r_min = 0;  // smallest disk radius
+  EngineSettings settings;
+  std::string export_path;
+  // Accumulated wall time of the phases (fenced) and local solves done, for perf/.
+  struct Timers {
+    double detect = 0, solve = 0, integrate = 0;
+    double sweep = 0;            // the NSCD iterations alone
+    double contact_updates = 0;  // local solves done, over every sub-step
+    int detections = 0;          // full detections (neighbour-list rebuilds or every sub-step)
+  } timers;  // if set, the next solved contact problem goes there (FCLIB)
+
+  // Impulses of the last solve, by contact key (part of the checkpoint).
+  struct WarmStart {
+    key_v key;
+    vec2_v impulse;
+    int n = 0;
+    double dt = 0;
+  } warm;
+
+ private:
+  void substep(double dt, int level, StepStats& st);
+  double measured_overlap() const;
+  int warm_start(double dt);
+  Detector detector_;
+  NeighbourList neighbours_;
+  Nscd nscd_;
+  vec3_v v_start_;  // velocities at the start of a sub-step, for a split
+};
+
+}  // namespace talus

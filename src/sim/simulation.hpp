@@ -1,0 +1,122 @@
+#pragma once
+// A running simulation: the engine plus time, series, snapshots, checkpoints,
+// progress lines, signals and blow-up checks. Scenes and stages drive it.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/deck.hpp"
+#include "sim/diagnostics.hpp"
+#include "grains/engine.hpp"
+#include "io/output.hpp"
+
+namespace talus::h5 {
+class File;
+}
+
+namespace talus {
+
+EngineSettings engine_settings(const Deck& deck);
+
+// Raised when the state is no longer finite or grains fly apart: the run stops,
+// the last good checkpoint stays as it was.
+struct BlowUp : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Simulation {
+ public:
+  enum class Result { Reached, Condition, Interrupted };
+
+  Simulation(const Deck& deck, Output& out);
+
+  // Steps until time >= t_end or until done() (asked every series row) is true.
+  Result advance(double t_end, const std::function<bool()>& done = nullptr);
+
+  void start();                       // first series row and snapshot at the current time
+  void snapshot();                    // HDF5 + XDMF
+  void checkpoint();                  // out/checkpoint.h5, atomically
+  bool restore();                     // from out/checkpoint.h5; false if none
+  void write_series_row();
+
+  // Hooks of coupled stages: before every grain step, and with every snapshot and
+  // checkpoint (on all ranks: the fluid's are collective; the checkpoint file is given
+  // to the writing rank, null elsewhere).
+  std::function<void()> before_step;
+  std::function<void()> on_snapshot;
+  std::function<void()> after_step;  // after every step and its blow-up check (removal)
+  std::function<void(h5::File*)> on_checkpoint;
+
+  // Extra series columns (stages add front, height, fabric).
+  std::vector<std::string> extra_columns;
+  std::function<std::vector<double>()> extra_values;
+
+  const Deck& deck;
+  Output& out;
+  Engine engine;
+  double dt;
+  double time = 0;
+  long step = 0;
+  int stage = 0;  // index of the current stage (for restart)
+  std::string stage_name = "run";
+  std::vector<double> stage_marks;  // scalars stages keep across a restart
+
+  // Run totals for summary.json.
+  long total_iterations = 0;
+  long total_steps_solved = 0;
+  int max_iterations_seen = 0;
+  double max_penetration = 0;
+  int max_contacts = 0;
+  double last_error = 0;
+  long total_splits = 0;       // solves redone as two halves
+  long unconverged_steps = 0;  // sub-steps accepted at the cap
+  long cycles = 0;             // solves stopped in a cycle
+  long projected = 0;          // contacts pushed back by nscd/overlap_projection
+  double worst_error = 0;      // their largest error (m)
+  double max_overlap = 0;      // largest overlap measured from positions (m)
+  // The largest since energy_reference() (the release of a column: the preparation's
+  // artificial disks are not the grains) and where it was: the deepest contact of the
+  // sub-step that set it (body a -1: a wall).
+  double overlap_since = 0;
+  struct OverlapAt {
+    double depth = 0, time = 0, x = 0, y = 0;
+    long step = 0;
+    int a = -1, b = -1;
+  } overlap_at;
+
+  // Energy balance (and the overlap report) from energy_reference() on: E_d = E_0 - (ep_scale E_p + E_k +
+  // extra_energy()) - removed_energy, the energy dissipated; its lowest value at the
+  // series rows is kept (a scheme that injects energy drives it below 0).
+  void energy_reference();
+  double dissipated(const Energies& e) const;  // from energies(engine)
+  std::function<double()> extra_energy;  // the fluid's kinetic energy (immersed columns)
+  double ep_scale = 1;                   // g*/g: buoyancy folded into E_p (immersed)
+  bool has_e0 = false;
+  double e0 = 0, ep0 = 0, m0 = 0, ed_min = 0, ed_last = 0;  // ed_last: at the last series row
+  double ed_min_time = 0;
+  long removed = 0;                      // grains removed from the domain, their mass
+  double removed_mass = 0, removed_energy = 0;  // and their E_p + E_k when removed
+  double stepping_seconds = 0; // wall time inside advance() in this invocation
+  long steps_run = 0;          // steps of this invocation
+  StepStats last;
+
+ private:
+  void progress(double t_end);
+  void check_state();  // BlowUp when the last step is not sound
+  OverlapAt deepest_contact() const;  // of the last sub-step
+  double max_grain_speed_, max_overlap_;  // its limits (run/), read once
+  int snapshot_index_ = 0;
+  double next_snapshot_ = 0;
+  double next_checkpoint_ = 0;
+  double wall_start_;
+  double wall_last_progress_;
+  std::string xdmf_;
+  std::vector<std::string> base_columns_;
+  friend struct CheckpointIO;
+};
+
+// SIGINT / SIGTERM set this; advance() writes a checkpoint and returns Interrupted.
+void install_signal_handlers();
+bool interrupted();
+
+}  // namespace talus
