@@ -1,6 +1,8 @@
 // HDF5 + XDMF snapshots of the fluid.
 #include "fluid/fluid_output.hpp"
 
+#include "io/atomic.hpp"
+
 #include <hdf5.h>
 
 #include <cstdio>
@@ -10,8 +12,7 @@
 
 namespace talus::fluid {
 
-void write_h5_atomic(const std::string& path, const std::vector<H5Dataset>& sets) {
-  const std::string tmp = path + ".tmp";
+static void write_h5(const std::string& tmp, const std::vector<H5Dataset>& sets) {
   hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (f < 0) throw std::runtime_error("HDF5: cannot create " + tmp);
   for (const auto& s : sets) {
@@ -30,8 +31,10 @@ void write_h5_atomic(const std::string& path, const std::vector<H5Dataset>& sets
     }
   }
   H5Fclose(f);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error("cannot rename " + tmp + " to " + path);
+}
+
+void write_h5_atomic(const std::string& path, const std::vector<H5Dataset>& sets) {
+  write_atomic_with(path, [&](const std::string& tmp) { write_h5(tmp, sets); });
 }
 
 namespace {

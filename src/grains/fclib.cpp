@@ -83,9 +83,7 @@ void write_fclib(const std::string& path, const Engine& e, double dt) {
   u = q;
   for (int col = 0; col < 2 * nc; ++col)
     for (int e2 = colptr[col]; e2 < colptr[col + 1]; ++e2) u[rows[e2]] += vals[e2] * r[col];
-  std::string tmp = path + ".tmp";
-  {
-    h5::File f(tmp, true);
+  h5::write_atomic(path, [&](h5::File& f) {
     int dim = 2, m = 2 * nc, n = 2 * nc, nz = -1, nzmax = int(vals.size());
     f.group("fclib_local");
     f.group("fclib_local/W");
@@ -105,8 +103,7 @@ void write_fclib(const std::string& path, const Engine& e, double dt) {
     f.write("solution/r", r.data(), {r.size()});
     f.write("solution/u", u.data(), {u.size()});
     f.attr("talus_dt", dt);
-  }
-  std::rename(tmp.c_str(), path.c_str());
+  });
 }
 
 }  // namespace talus

@@ -1,6 +1,8 @@
 // HDF5 helpers (serial use of the parallel library: one rank writes).
 #include "io/h5.hpp"
 
+#include "io/atomic.hpp"
+
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -94,6 +96,13 @@ double File::attr_num(const std::string& name) const {
   H5Aread(a, H5T_NATIVE_DOUBLE, &v);
   H5Aclose(a);
   return v;
+}
+
+void write_atomic(const std::string& path, const std::function<void(File&)>& body) {
+  write_atomic_with(path, [&](const std::string& tmp) {
+    File f(tmp, true);
+    body(f);
+  });
 }
 
 }  // namespace talus::h5

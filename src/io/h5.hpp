@@ -4,6 +4,7 @@
 #include <hdf5.h>
 
 #include <Kokkos_Core.hpp>
+#include <functional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -84,5 +85,8 @@ class File {
   }
   hid_t id_ = -1;
 };
+
+// Writes an HDF5 file whole or not at all (io/atomic.hpp): body fills it under a temporary name.
+void write_atomic(const std::string& path, const std::function<void(File&)>& body);
 
 }  // namespace talus::h5

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "io/atomic.hpp"
+
 namespace talus {
 
-// Writes `content` to `path` atomically (temp file in the same folder + rename).
-void write_atomic(const std::string& path, const std::string& content);
 
 // summary.json: flat or dotted keys, numbers or strings, written in key order.
 class Summary {

@@ -23,17 +23,6 @@ std::string xdmf_item(const std::string& file, const std::string& set, size_t n,
   return os.str();
 }
 
-// Writes an HDF5 file through a temporary name.
-template <class F>
-void h5_atomic(const std::string& path, F&& body) {
-  std::string tmp = path + ".tmp";
-  {
-    h5::File f(tmp, true);
-    body(f);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
-}
-
 }  // namespace
 
 void Simulation::snapshot() {
@@ -86,7 +75,7 @@ void Simulation::snapshot() {
       cforce.push_back(R(k, 0) / dt);
     }
   }
-  h5_atomic(out.path(std::string("snapshots/") + name), [&](h5::File& f) {
+  h5::write_atomic(out.path(std::string("snapshots/") + name), [&](h5::File& f) {
     f.attr("time", time);
     f.group("disks");
     f.group("grains");
@@ -343,7 +332,7 @@ void Simulation::checkpoint() {
     if (on_checkpoint) on_checkpoint(nullptr);  // the other ranks take part in the gathers
     return;
   }
-  h5_atomic(out.path("checkpoint.h5"), [&](h5::File& f) {
+  h5::write_atomic(out.path("checkpoint.h5"), [&](h5::File& f) {
     CheckpointIO::save(*this, f);
     if (on_checkpoint) on_checkpoint(&f);
   });

@@ -148,15 +148,11 @@ std::string sample_key(const Deck& deck) {
 }
 
 void save_sample(const std::string& path, const Engine& e) {
-  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-  std::string tmp = path + ".tmp";
-  {
-    h5::File f(tmp, true);
+  h5::write_atomic(path, [&](h5::File& f) {
     f.write_view("q", e.bodies.q, e.bodies.n);
     f.write_view("disk_begin", e.bodies.disk_begin, e.bodies.n + 1);
     f.write_view("radius", e.disks.radius, e.disks.n);
-  }
-  std::rename(tmp.c_str(), path.c_str());
+  });
 }
 
 std::vector<BodySpec> load_sample(const std::string& path, double density) {
