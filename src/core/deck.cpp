@@ -1,6 +1,8 @@
 // Deck reading and validation against the schema.
 #include "core/deck.hpp"
 
+#include "core/presets.hpp"
+
 #include <Teuchos_YamlParameterListHelpers.hpp>
 #include <algorithm>
 #include <cctype>
@@ -10,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iomanip>
 #include <map>
 #include <sstream>
 
@@ -284,6 +287,33 @@ class Validator {
     return out;
   }
 
+  // run/accuracy: the preset's keys, set where the deck leaves them unset (before defaults).
+  void apply_preset(Teuchos::ParameterList& root) const {
+    auto list_of = [&](const std::string& path, bool make) -> Teuchos::ParameterList* {
+      auto parts = split(path);
+      Teuchos::ParameterList* pl = &root;
+      for (size_t i = 0; i + 1 < parts.size(); ++i) {
+        if (!make && !pl->isSublist(parts[i])) return nullptr;
+        pl = &pl->sublist(parts[i]);
+      }
+      return pl;
+    };
+    auto given = [&](const std::string& path) {
+      auto* pl = list_of(path, false);
+      return pl && pl->isParameter(split(path).back());
+    };
+    auto value = [&](const std::string& path) {
+      if (!given(path)) return s_.find(path)->def;
+      std::ostringstream os;
+      os << std::setprecision(17) << list_of(path, false)->getEntry(split(path).back()).getAny(false);
+      return os.str();
+    };
+    auto set = [&](const std::string& path, const std::string& text) {
+      set_from_text(*list_of(path, true), split(path).back(), path, *s_.find(path), text);
+    };
+    apply_accuracy_preset(value("run/accuracy"), given, value, set);
+  }
+
   void apply_override(Teuchos::ParameterList& root, const std::string& ov) const {
     auto eq = ov.find('=');
     if (eq == std::string::npos) throw DeckError("--set '" + ov + "': expected key/path=value");
@@ -314,6 +344,7 @@ Deck finish(Teuchos::RCP<Teuchos::ParameterList> top, const std::string& file,
   v.check(*top, "");
   for (const auto& ov : overrides) v.apply_override(*top, ov);
   v.check(*top, "");
+  v.apply_preset(*top);
   v.fill(*top, "");
   Deck d;
   d.file = file;

@@ -1,11 +1,17 @@
 // The run and grain parts of the deck schema. Every solver setting is a key here.
 #include "core/deck.hpp"
+#include "core/presets.hpp"
 
 namespace talus {
 
 void register_run_schema(Schema& s) {
   s.section("run", "run control and outputs");
   s.text("run/title", "", "free text copied into summary.json");
+  std::vector<std::string> names;
+  for (const auto& p : accuracy_presets()) names.push_back(p.name);
+  s.text("run/accuracy", "none",
+         "solver settings preset, for keys the deck leaves unset (docs/accuracy.md): " + accuracy_presets_doc(),
+         names);
   s.integer("run/seed", 1, "seed of every random draw (sample generation)", 0, 2147483647);
   s.num("run/end_time", 1.0, "simulated time of a 'bodies' scene (s)", 0.0, 1e6);
   s.integer("run/series_every", 50, "steps between two rows of series.csv", 1, 100000000);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "core/deck.hpp"
+#include "core/presets.hpp"
 
 namespace talus {
 namespace {
@@ -62,6 +63,43 @@ TEST(Deck, ByteOrderMarkAndCrlfLoadAsWithout) {
 TEST(Deck, DefaultsTextIsAValidDeck) {
   auto d = load_deck_text(schema_to_yaml(), "defaults.yaml");
   EXPECT_DOUBLE_EQ(d.num("column/width"), 0.29);
+}
+
+// run/accuracy: a preset fills the keys the deck leaves unset; explicit keys win; the sample
+// is still made with the tolerance it would have had.
+TEST(Presets, FillUnsetKeysAndPinThePreparationTolerance) {
+  auto d = load_deck_text("talus:\n  run:\n    accuracy: accurate\n", "mem.yaml");
+  EXPECT_DOUBLE_EQ(d.num("nscd/tol"), 1e-7);
+  EXPECT_DOUBLE_EQ(d.num("nscd/overlap_projection"), 0.002);
+  EXPECT_DOUBLE_EQ(d.num("column/preparation_tol"), 1e-6);  // the default nscd/tol
+  auto b = load_deck_text("talus:\n  run:\n    accuracy: balanced\n", "mem.yaml");
+  EXPECT_DOUBLE_EQ(b.num("nscd/tol"), 1e-6);
+  EXPECT_DOUBLE_EQ(b.num("nscd/overlap_projection"), 0.005);
+  EXPECT_DOUBLE_EQ(b.num("column/preparation_tol"), 0.0);  // tol unmoved: nothing to pin
+}
+
+TEST(Presets, ExplicitKeysAndOverridesWin) {
+  auto d = load_deck_text("talus:\n  run:\n    accuracy: fast\n  nscd:\n    tol: 3.0e-6\n", "mem.yaml",
+                          {"nscd/overlap_projection=0.01"});
+  EXPECT_DOUBLE_EQ(d.num("nscd/tol"), 3e-6);
+  EXPECT_DOUBLE_EQ(d.num("nscd/overlap_projection"), 0.01);
+  EXPECT_DOUBLE_EQ(d.num("column/preparation_tol"), 0.0);
+  auto o = load_deck_text("talus:\n  nscd:\n    tol: 2.0e-6\n", "mem.yaml", {"run/accuracy=fast"});
+  EXPECT_DOUBLE_EQ(o.num("nscd/tol"), 2e-6);  // given in the deck: the preset from --set does not move it
+  EXPECT_DOUBLE_EQ(o.num("nscd/overlap_projection"), 0.005);
+}
+
+TEST(Presets, NoneIsTheDefaultsAndEveryPresetIsValid) {
+  auto base = load_deck_text("talus:\n  run:\n    seed: 1\n", "mem.yaml");
+  auto none = load_deck_text("talus:\n  run:\n    accuracy: none\n", "mem.yaml");
+  EXPECT_EQ(deck_to_yaml(none).size(), deck_to_yaml(base).size());
+  EXPECT_DOUBLE_EQ(none.num("nscd/overlap_projection"), 0.0);
+  ASSERT_GE(accuracy_presets().size(), 4u);
+  for (const auto& p : accuracy_presets()) {
+    auto d = load_deck_text("talus:\n  run:\n    accuracy: " + p.name + "\n", "mem.yaml");
+    for (const auto& [key, value] : p.keys) EXPECT_DOUBLE_EQ(d.num(key), std::stod(value)) << p.name << " " << key;
+  }
+  expect_error("talus:\n  run:\n    accuracy: best\n", "run/accuracy");
 }
 
 }  // namespace
