@@ -27,3 +27,9 @@ talus_deck_test(scene_unused_sections_warned ARGS check;${CMAKE_CURRENT_SOURCE_D
 talus_deck_test(scene_unused_section_logged
                 ARGS run;${CMAKE_SOURCE_DIR}/inputs/fluid_rest.yaml;--out;@OUT@;--set;nscd/dt=1e-3 EXPECT_RC 0
                 REGEX "warning: deck [^ ]*fluid_rest.yaml: section 'nscd' is not used by a 'fluid' scene" LABELS unit)
+
+# Samples are cached by how they are made: a preset reuses the default's sample.
+add_test(NAME scene_sample_cache_key
+         COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DDECK=${XD}/column.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/scene_sample_cache_key -P ${CMAKE_CURRENT_SOURCE_DIR}/sample_cache.cmake)
+set_tests_properties(scene_sample_cache_key PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV};OMP_NUM_THREADS=1")

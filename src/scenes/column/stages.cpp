@@ -117,6 +117,19 @@ std::vector<BodySpec> replace_by_grains(const Deck& deck, const Column& col, con
   return out;
 }
 
+// The value a key has while the sample is made: the step and the tolerance of the
+// preparation are nscd/dt and nscd/tol unless column/preparation_dt and _tol are set, so
+// both spellings of one preparation share a sample (and samples cached before, with the
+// preparation keys at 0, keep their names).
+double prep_value(const Deck& deck, const std::string& k) {
+  for (const char* key : {"dt", "tol"}) {
+    const std::string prep = std::string("column/preparation_") + key, collapse = std::string("nscd/") + key;
+    if (k == prep) return 0.0;
+    if (k == collapse && deck.num(prep) > 0) return deck.num(prep);
+  }
+  return deck.num(k);
+}
+
 std::string sample_key(const Deck& deck) {
   std::ostringstream os;
   os.precision(17);
@@ -125,7 +138,7 @@ std::string sample_key(const Deck& deck) {
                         "column/settle_max_time", "column/settle_drop", "column/settle_window", "column/floor_length", "column/preparation_friction", "column/preparation_dt", "column/preparation_substep_fraction",
                         "column/preparation_alert", "column/preparation_tol", "physics/density", "physics/friction_grain",
                         "physics/friction_wall", "nscd/dt", "nscd/tol", "nscd/alert", "nscd/substep_fraction"})
-    os << deck.num(k) << ";";
+    os << prep_value(deck, k) << ";";
   os << deck.text("column/orientation") << ";" << deck.integer("run/seed") << ";" << deck.text("nscd/solver") << ";"
      << deck.integer("nscd/max_iterations") << ";" << deck.array("physics/gravity")[1];
   // Solver options change the trajectory of the preparation, hence the sample.

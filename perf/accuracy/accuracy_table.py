@@ -1,0 +1,138 @@
+#!/usr/bin/env python3
+"""Tables and Pareto plots of the speed/accuracy study (run_accuracy.sh).
+
+usage: accuracy_table.py OUT_DIR VARIANTS_TXT PREFIX
+Reads OUT_DIR/<variant>_s<seed>/summary.json. For every run: the cost (wall time, NSCD
+iterations) and the error of each measure against the reference run of the same seed, which
+must have released the same sample (sample.state_hash; a row that did not is an error).
+The seed spread of a measure is the standard deviation of the reference over the seeds: an
+error below it does not matter. Writes PREFIX.csv (one row per run), PREFIX_summary.csv (one
+row per variant: median cost ratio to `none`, mean |error|, mean |error| / spread) and
+PREFIX.png (mean |error| / spread against the cost ratio, one panel per measure).
+"""
+import csv
+import json
+import os
+import statistics
+import sys
+
+MEASURES = [("runout", "collapse.runout"), ("Hf/H0", "collapse.Hf_over_H0"), ("t_r/tau", "collapse.t_r_over_tau"),
+            ("t_f/tau", "collapse.t_f_over_tau"), ("Ed/Ep0", None), ("overlap/d", "overlap.max_over_d"),
+            ("anisotropy", "fabric.anisotropy")]
+
+
+def value(sm, name, key):
+    if name == "Ed/Ep0":
+        return sm["energy.Ed_final"] / sm["energy.Ep0"]
+    v = sm.get(key)
+    return float("nan") if v is None else float(v)
+
+
+def variants(path):
+    out = []
+    for line in open(path):
+        line = line.strip()
+        if line and not line.startswith("#"):
+            out.append(line.split("|")[0].strip())
+    return out
+
+
+def main(out_dir, variants_txt, prefix):
+    names = variants(variants_txt)
+    runs = {}
+    for v in names:
+        for entry in sorted(os.listdir(out_dir)):
+            if entry.startswith(v + "_s") and entry[len(v) + 2:].isdigit():
+                p = os.path.join(out_dir, entry, "summary.json")
+                if os.path.exists(p):
+                    sm = json.load(open(p))
+                    if sm.get("status") == "done":
+                        runs[(v, int(entry[len(v) + 2:]))] = sm
+    seeds = sorted({s for (v, s) in runs if v == "reference"})
+    if not seeds:
+        sys.exit("accuracy_table: no finished reference run in " + out_dir)
+    spread = {}
+    for name, key in MEASURES:
+        xs = [value(runs[("reference", s)], name, key) for s in seeds]
+        spread[name] = statistics.stdev(xs) if len(xs) > 1 else float("nan")
+    rows = []
+    for (v, s), sm in sorted(runs.items()):
+        if ("reference", s) not in runs:
+            continue
+        ref = runs[("reference", s)]
+        if sm.get("sample.state_hash") != ref.get("sample.state_hash"):
+            sys.exit(f"accuracy_table: {v} seed {s} released another sample than the reference")
+        row = {"variant": v, "seed": s, "wall_s": sm["wall_seconds"], "iterations": sm["nscd.total_iterations"],
+               "steps": sm["steps"]}
+        for name, key in MEASURES:
+            row[name] = value(sm, name, key)
+            row["err " + name] = row[name] - value(ref, name, key)
+        rows.append(row)
+    os.makedirs(os.path.dirname(prefix) or ".", exist_ok=True)
+    cols = list(rows[0].keys())
+    with open(prefix + ".csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=cols)
+        w.writeheader()
+        w.writerows(rows)
+    base = {r["seed"]: r["wall_s"] for r in rows if r["variant"] == "none"}
+    summary = []
+    for v in names:
+        rs = [r for r in rows if r["variant"] == v]
+        if not rs:
+            continue
+        srow = {"variant": v, "seeds": len(rs),
+                "wall_s_median": statistics.median(r["wall_s"] for r in rs),
+                "cost_vs_none": statistics.median(r["wall_s"] / base[r["seed"]] for r in rs if r["seed"] in base)
+                if any(r["seed"] in base for r in rs) else float("nan"),
+                "iterations_median": statistics.median(r["iterations"] for r in rs)}
+        for name, _ in MEASURES:
+            errs = [abs(r["err " + name]) for r in rs]
+            srow["value " + name] = statistics.mean(r[name] for r in rs)
+            srow["|err| " + name] = statistics.mean(errs)
+            srow["|err|/spread " + name] = statistics.mean(errs) / spread[name] if spread[name] > 0 else float("nan")
+        summary.append(srow)
+    with open(prefix + "_summary.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(summary[0].keys()))
+        w.writeheader()
+        w.writerows(summary)
+    print(f"{'variant':10s} {'cost':>6s} " + " ".join(f"{n:>11s}" for n, _ in MEASURES))
+    print(f"{'spread':10s} {'':>6s} " + " ".join(f"{spread[n]:11.3g}" for n, _ in MEASURES))
+    for s in summary:
+        print(f"{s['variant']:10s} {s['cost_vs_none']:6.2f} " +
+              " ".join(f"{s['|err| ' + n]:11.3g}" for n, _ in MEASURES))
+    plot(summary, prefix + ".png")
+
+
+def plot(summary, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(2, 4, figsize=(14, 6.5))
+    for ax, (name, _) in zip(axes.flat, MEASURES):
+        pts = [(s["cost_vs_none"], s["|err|/spread " + name], s["variant"]) for s in summary
+               if s["variant"] != "reference"]
+        for x, y, v in pts:
+            ax.plot(x, y, "o", color="C0")
+            ax.annotate(v, (x, y), fontsize=7, xytext=(3, 3), textcoords="offset points")
+        front, best = [], float("inf")  # Pareto front: no cheaper point is more accurate
+        for x, y, v in sorted(pts):
+            if y < best:
+                front.append((x, y))
+                best = y
+        if front:
+            ax.plot(*zip(*front), "-", color="C1", lw=1)
+        ax.axhline(1.0, color="grey", ls="--", lw=0.8)
+        ax.set_xscale("log")
+        ax.set_title(name, fontsize=9)
+        ax.set_xlabel("wall time / none", fontsize=8)
+        ax.set_ylabel("|error| / seed spread", fontsize=8)
+    axes.flat[-1].axis("off")
+    fig.suptitle("speed against accuracy: error against the reference of the same sample (dashed: seed spread)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 4:
+        sys.exit(__doc__)
+    main(*sys.argv[1:])
