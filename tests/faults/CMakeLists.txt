@@ -1,4 +1,4 @@
-# Faults (label faults): SIGKILL a small dry run at seeded random moments, 20 times
+# Faults (label faults): SIGKILL a small dry and a small immersed run at seeded random moments, 20 times each
 # (kill_restart.py says what each kill must leave behind).
 add_executable(h5_readable h5_readable.cpp)
 target_link_libraries(h5_readable PRIVATE talus_core)
@@ -7,6 +7,13 @@ add_test(NAME faults_kill_restart
                  --checker $<TARGET_FILE:h5_readable> --deck ${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_column.yaml
                  --out ${CMAKE_CURRENT_BINARY_DIR}/out/kill_restart --bitwise)
 set_tests_properties(faults_kill_restart PROPERTIES LABELS faults ENVIRONMENT "${TALUS_TEST_ENV}" TIMEOUT 600)
+# The same for an immersed column, killed in its collapse (released at step 3,720): the fluid snapshots and the fluid state in the checkpoint
+# survive every kill, and the resumed run ends with the uninterrupted grain and fluid hashes.
+add_test(NAME faults_kill_restart_immersed
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kill_restart.py --talus $<TARGET_FILE:talus>
+                 --checker $<TARGET_FILE:h5_readable> --deck ${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_immersed.yaml
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/out/kill_restart_immersed --bitwise --start-step 3800)
+set_tests_properties(faults_kill_restart_immersed PROPERTIES LABELS faults ENVIRONMENT "${TALUS_TEST_ENV}" TIMEOUT 900)
 
 # A full disk: exit 1 with the reason, no result half-written (skipped without mount rights).
 add_test(NAME faults_full_disk

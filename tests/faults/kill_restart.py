@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""SIGKILL a dry run at random moments; the folder must stay resumable and lose nothing.
+"""SIGKILL a run at random moments; the folder must stay resumable and lose nothing.
 
 A small column writes a checkpoint every step and a snapshot every 10 steps, so many kills
 land inside a write. After each kill: checkpoint.h5 (if any) is whole for HDF5, its step
@@ -8,7 +8,8 @@ is then resumed with --restart (killed again later, and must say it resumed); af
 kill it runs to the end: status done, series.csv rows in time order with none missing, every
 snapshot file in grains.xdmf once and in order, no temporary file left. Whether it also ends
 bit for bit as the uninterrupted run is printed (--bitwise, which the ctest passes, requires
-it). The seed (TALUS_FAULT_SEED, else --seed) is
+it). An immersed deck also writes fluid snapshots (fluid_*.h5, fluid.xdmf) and checkpoints its
+fluid state: the same checks hold for them, and --bitwise requires the fluid's hash too. The seed (TALUS_FAULT_SEED, else --seed) is
 printed: a failure reruns with it.
 """
 import argparse
@@ -49,17 +50,19 @@ def check_folder(checker, run):
     names = sorted(os.listdir(snaps)) if os.path.isdir(snaps) else []
     for n in names:
         st = os.stat(snaps + "/" + n)
-        if re.fullmatch(r"grains_\d+\.h5", n) and (n, st.st_mtime_ns, st.st_size) not in checked:
+        if re.fullmatch(r"(grains|fluid)_(\d+|mesh)\.h5", n) and (n, st.st_mtime_ns, st.st_size) not in checked:
             h5_whole(checker, snaps + "/" + n)
             checked.add((n, st.st_mtime_ns, st.st_size))
-    if "grains.xdmf" in names:
+    for index in ("grains.xdmf", "fluid.xdmf"):
+        if index not in names:
+            continue
         try:
-            doc = ET.parse(snaps + "/grains.xdmf")
+            doc = ET.parse(snaps + "/" + index)
         except ET.ParseError as e:
-            fail("grains.xdmf is not whole XML: %s" % e)
+            fail("%s is not whole XML: %s" % (index, e))
         for item in doc.iter("DataItem"):
-            if not os.path.exists(snaps + "/" + item.text.split(":")[0]):
-                fail("grains.xdmf names a missing file " + item.text)
+            if not os.path.exists(snaps + "/" + item.text.strip().split(":")[0]):
+                fail("%s names a missing file %s" % (index, item.text))
     if os.path.exists(run + "/summary.json"):
         json.load(open(run + "/summary.json"))
     temps = [n for d, _, fs in os.walk(run) for n in fs if ".tmp" in n]
@@ -76,16 +79,25 @@ def lost_rows(run, ref):
 
 
 def lost_snapshots(run, ref):
-    """Every snapshot written is in grains.xdmf, once, in time order, its file there."""
-    times = [float(e.get("Value")) for e in ET.parse(run + "/snapshots/grains.xdmf").iter("Time")]
-    files = sorted(f for f in os.listdir(run + "/snapshots") if f.startswith("grains_"))
-    out = [] if len(times) == len(files) else ["%d snapshot files, %d in grains.xdmf" % (len(files), len(times))]
-    return out + ["grains.xdmf times go back at %d" % i for i in range(1, len(times)) if times[i] <= times[i - 1]]
+    """Every snapshot written is in its index (grains.xdmf, fluid.xdmf), once, in time order, its file there."""
+    out = []
+    for kind in ("grains", "fluid"):
+        index = run + "/snapshots/%s.xdmf" % kind
+        if kind == "fluid" and not os.path.exists(ref + "/snapshots/fluid.xdmf"):
+            continue
+        times = [float(e.get("Value")) for e in ET.parse(index).iter("Time")]
+        files = sorted(f for f in os.listdir(run + "/snapshots") if re.fullmatch(kind + r"_\d+\.h5", f))
+        if len(times) != len(files):
+            out.append("%d %s snapshot files, %d in %s.xdmf" % (len(files), kind, len(times), kind))
+        out += ["%s.xdmf times go back at %d" % (kind, i) for i in range(1, len(times)) if times[i] <= times[i - 1]]
+    return out
 
 
 def same_files(run, ref):
-    return all(open(run + "/" + f).read() == open(ref + "/" + f).read()
-               for f in ["series.csv", "snapshots/grains.xdmf"])
+    files = ["series.csv", "snapshots/grains.xdmf"]
+    if os.path.exists(ref + "/snapshots/fluid.xdmf"):
+        files.append("snapshots/fluid.xdmf")
+    return all(open(run + "/" + f).read() == open(ref + "/" + f).read() for f in files)
 
 
 def main():
@@ -96,6 +108,8 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--kills", type=int, default=20)
     ap.add_argument("--seed", type=int, default=11)
+    ap.add_argument("--start-step", type=int, default=0,
+                    help="each chain first runs this many steps (stopped with a checkpoint), so the kills land after")
     ap.add_argument("--bitwise", action="store_true", help="also require the uninterrupted state, bit for bit")
     a = ap.parse_args()
     seed = int(os.environ.get("TALUS_FAULT_SEED", a.seed))
@@ -112,13 +126,17 @@ def main():
     want = json.load(open(ref + "/summary.json"))
     # Each kill lets the run step for up to 1.2/kills of its stepping time (about 0.6 of the
     # run in all), counted from its first checkpoint write, so start-up and load do not matter.
-    span = 1.2 * want["run.stepping_seconds"] / a.kills
+    span = 1.2 * want["run.stepping_seconds"] * (1 - a.start_step / want["steps"]) / a.kills
     print("uninterrupted run: %d steps, %.1f s stepping" % (want["steps"], want["run.stepping_seconds"]), flush=True)
 
     kills, mid_write, chains = 0, 0, 0
     while kills < a.kills:  # a chain ends when its run ends: by itself, or after the last kill
         chains += 1
         run, last_step = "%s/run_%d" % (a.out, chains), -1
+        if a.start_step:  # e.g. past the release of an immersed column, where the fluid is checkpointed
+            r = subprocess.run(base + ["--out", run, "--quiet", "--set", "run/max_steps=%d" % a.start_step])
+            if r.returncode != 3:
+                fail("the run to step %d should stop with a checkpoint (exit %d)" % (a.start_step, r.returncode))
         while True:
             ckpt = run + "/checkpoint.h5"
             restart = os.path.exists(ckpt)
@@ -153,7 +171,8 @@ def main():
         lost = lost_rows(run, ref) + lost_snapshots(run, ref)
         if lost:
             fail("run %d lost output: %s" % (chains, "; ".join(lost)))
-        same = done["state_hash"] == want["state_hash"] and same_files(run, ref)
+        same = (done["state_hash"] == want["state_hash"] and done.get("fluid.state_hash") == want.get("fluid.state_hash")
+                and same_files(run, ref))
         if a.bitwise and not same:
             fail("run %d ends in state %s, the uninterrupted one in %s" % (chains, done["state_hash"], want["state_hash"]))
         print("run %d ended: every series row and snapshot there; state %s %s the uninterrupted %s"
