@@ -6,44 +6,35 @@
 namespace talus {
 
 void Engine::remove_bodies(const std::vector<char>& gone) {
-  auto H = Kokkos::HostSpace();
-  auto q = Kokkos::create_mirror_view_and_copy(H, bodies.q);
-  auto v = Kokkos::create_mirror_view_and_copy(H, bodies.v);
-  auto mass = Kokkos::create_mirror_view_and_copy(H, bodies.mass);
-  auto flags = Kokkos::create_mirror_view_and_copy(H, bodies.flags);
-  auto begin = Kokkos::create_mirror_view_and_copy(H, bodies.disk_begin);
-  auto radius = Kokkos::create_mirror_view_and_copy(H, disks.radius);
-  auto material = Kokkos::create_mirror_view_and_copy(H, disks.material);
+  const auto hb = host_copy(bodies);
+  const auto hd = host_copy(disks);
+  const auto hs = host_copy(segments);
   std::vector<BodySpec> keep;
   for (int k = 0; k < bodies.n; ++k) {
     if (gone[k]) continue;
     BodySpec b;
     double area = 0;
-    for (int i = begin(k); i < begin(k + 1); ++i) {
-      b.radii.push_back(radius(i));
-      area += M_PI * radius(i) * radius(i);
+    for (int i = hb.disk_begin(k); i < hb.disk_begin(k + 1); ++i) {
+      b.radii.push_back(hd.radius(i));
+      area += M_PI * hd.radius(i) * hd.radius(i);
     }
-    b.x = q(k, 0);
-    b.y = q(k, 1);
-    b.angle = q(k, 2);
-    b.vx = v(k, 0);
-    b.vy = v(k, 1);
-    b.omega = v(k, 2);
-    b.density = mass(k) / area;
-    b.fixed = flags(k) & kFixed;
-    b.frozen = flags(k) & kRotationFrozen;
-    b.material = material(begin(k));
+    b.x = hb.q(k, 0);
+    b.y = hb.q(k, 1);
+    b.angle = hb.q(k, 2);
+    b.vx = hb.v(k, 0);
+    b.vy = hb.v(k, 1);
+    b.omega = hb.v(k, 2);
+    b.density = hb.mass(k) / area;
+    b.fixed = hb.flags(k) & kFixed;
+    b.frozen = hb.flags(k) & kRotationFrozen;
+    b.material = hd.material(hb.disk_begin(k));
     keep.push_back(b);
   }
-  auto ends = Kokkos::create_mirror_view_and_copy(H, segments.ends);
-  auto smat = Kokkos::create_mirror_view_and_copy(H, segments.material);
-  auto active = Kokkos::create_mirror_view_and_copy(H, segments.active);
-  auto gate = Kokkos::create_mirror_view_and_copy(H, segments.gate);
   std::vector<SegmentSpec> segs;
-  for (int k = 0; k < segments.n; ++k) segs.push_back({ends(k, 0), ends(k, 1), ends(k, 2), ends(k, 3), smat(k), gate(k) != 0});
+  for (int k = 0; k < segments.n; ++k) segs.push_back({hs.ends(k, 0), hs.ends(k, 1), hs.ends(k, 2), hs.ends(k, 3), hs.material(k), hs.gate(k) != 0});
   build(keep, segs);
   for (int k = 0; k < segments.n; ++k)
-    if (!active(k)) set_segment_active(k, false);
+    if (!hs.active(k)) set_segment_active(k, false);
 }
 
 }  // namespace talus

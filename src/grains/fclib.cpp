@@ -32,9 +32,9 @@ void write_fclib(const std::string& path, const Engine& e, double dt) {
   auto gap = Kokkos::create_mirror_view_and_copy(H, c.gap);
   auto mu = Kokkos::create_mirror_view_and_copy(H, c.mu);
   auto R = Kokkos::create_mirror_view_and_copy(H, c.impulse);
-  auto vf = Kokkos::create_mirror_view_and_copy(H, e.bodies.v_free);
-  auto im = Kokkos::create_mirror_view_and_copy(H, e.bodies.inv_mass);
-  auto ii = Kokkos::create_mirror_view_and_copy(H, e.bodies.inv_inertia);
+  const auto hb = host_copy(e.bodies);
+  const auto& vf = hb.v_free;
+  const auto &im = hb.inv_mass, &ii = hb.inv_inertia;
   const int nc = c.n;
   // Jacobian blocks per (contact, body).
   std::map<int, std::vector<std::pair<int, Jac>>> by_body;

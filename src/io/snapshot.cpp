@@ -1,9 +1,6 @@
-// Snapshots (HDF5 + an XDMF temporal collection ParaView opens) and checkpoints
-// (the whole engine state, so a restarted run continues bit for bit).
+// Snapshots: HDF5 + an XDMF temporal collection ParaView opens (checkpoints: sim/checkpoint.cpp).
 #include <cstdio>
-#include <algorithm>
 #include <filesystem>
-#include <limits>
 #include <sstream>
 
 #include "core/deck.hpp"
@@ -27,14 +24,13 @@ std::string xdmf_item(const std::string& file, const std::string& set, size_t n,
 
 void Simulation::snapshot() {
   if (!out.writer()) return;
-  const auto& d = engine.disks;
-  const auto& b = engine.bodies;
-  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d.x);
-  auto r = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d.radius);
-  auto body = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d.body);
-  auto q = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b.q);
-  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b.v);
-  const size_t nd = d.n, nb = b.n;
+  const auto hd = host_copy(engine.disks);
+  const auto hb = host_copy(engine.bodies);
+  const auto& x = hd.x;
+  const auto& r = hd.radius;
+  const auto& body = hd.body;
+  const auto &q = hb.q, &v = hb.v;
+  const size_t nd = hd.n, nb = hb.n;
   std::vector<double> dxyz(3 * nd), dvel(3 * nd), dspeed(nd), drad(nd), gxyz(3 * nb), gvel(3 * nb), gang(nb);
   std::vector<int> dbody(nd);
   for (size_t i = 0; i < nd; ++i) {
@@ -110,241 +106,6 @@ void Simulation::snapshot() {
                     xdmf_ + "  </Grid>\n </Domain>\n</Xdmf>\n";
   write_atomic(out.path("snapshots/grains.xdmf"), doc);
   ++snapshot_index_;
-}
-
-struct CheckpointIO {
-  static void save(Simulation& s, h5::File& f) {
-    const Engine& e = s.engine;
-    f.attr("time", s.time);
-    f.attr("step", double(s.step));
-    f.attr("stage", double(s.stage));
-    f.attr("snapshot_index", double(s.snapshot_index_));
-    f.attr("next_snapshot", s.next_snapshot_);
-    f.attr("next_checkpoint", s.next_checkpoint_);
-    f.attr("warm_n", double(e.warm.n));
-    f.attr("warm_dt", e.warm.dt);
-    f.attr("r_min", e.r_min);
-    f.write("xdmf", s.xdmf_.data(), {s.xdmf_.size()});  // a dataset: it outgrows an attribute's 64 KiB
-    f.attr("total_iterations", double(s.total_iterations));
-    f.attr("total_steps_solved", double(s.total_steps_solved));
-    f.attr("max_penetration", s.max_penetration);
-    f.attr("max_contacts", double(s.max_contacts));
-    f.attr("max_iterations_seen", double(s.max_iterations_seen));
-    f.attr("total_splits", double(s.total_splits));
-    f.attr("unconverged_steps", double(s.unconverged_steps));
-    f.attr("cycles", double(s.cycles));
-    f.attr("projected", double(s.projected));
-    f.attr("worst_error", s.worst_error);
-    f.attr("max_overlap", s.max_overlap);
-    // The overlap's place and the energy balance (older checkpoints have none).
-    const auto& at = s.overlap_at;
-    for (auto [name, v] : {std::pair<const char*, double>{"overlap_since", s.overlap_since}, {"overlap_depth", at.depth}, {"overlap_time", at.time},
-                           {"overlap_x", at.x}, {"overlap_y", at.y}, {"overlap_step", double(at.step)},
-                           {"overlap_a", double(at.a)}, {"overlap_b", double(at.b)}, {"has_e0", double(s.has_e0)},
-                           {"e0", s.e0}, {"ep0", s.ep0}, {"m0", s.m0}, {"ed_min", s.ed_min}, {"ed_min_time", s.ed_min_time}, {"removed", double(s.removed)},
-                           {"removed_mass", s.removed_mass}, {"removed_energy", s.removed_energy}})
-      f.attr(name, v);
-    f.write("stage_marks", s.stage_marks.data(), {s.stage_marks.size()});
-    f.group("bodies");
-    f.group("disks");
-    f.group("segments");
-    const auto& b = e.bodies;
-    f.write_view("bodies/q", b.q, b.n);
-    f.write_view("bodies/v", b.v, b.n);
-    f.write_view("bodies/inv_mass", b.inv_mass, b.n);
-    f.write_view("bodies/inv_inertia", b.inv_inertia, b.n);
-    f.write_view("bodies/mass", b.mass, b.n);
-    f.write_view("bodies/inertia", b.inertia, b.n);
-    f.write_view("bodies/reach", b.reach, b.n);
-    f.write_view("bodies/flags", b.flags, b.n);
-    f.write_view("bodies/disk_begin", b.disk_begin, b.n + 1);
-    const auto& d = e.disks;
-    f.write_view("disks/body", d.body, d.n);
-    f.write_view("disks/offset", d.offset, d.n);
-    f.write_view("disks/radius", d.radius, d.n);
-    f.write_view("disks/material", d.material, d.n);
-    f.write_view("disks/force", d.force, d.n);
-    const auto& sg = e.segments;
-    f.write_view("segments/ends", sg.ends, sg.n);
-    f.write_view("segments/material", sg.material, sg.n);
-    f.write_view("segments/active", sg.active, sg.n);
-    f.write_view("segments/gate", sg.gate, sg.n);
-    f.write_view("warm_key", e.warm.key, e.warm.n);
-    f.write_view("warm_impulse", e.warm.impulse, e.warm.n);
-    const auto& col = e.colouring();
-    f.attr("colour_n", double(col.prev_n_));
-    f.attr("colour_fresh", double(col.fresh_colours_));
-    f.write_view("colour_key", col.prev_key_, col.prev_n_);
-    f.write_view("colour", col.prev_colour_, col.prev_n_);
-    const auto& ser = s.out.series();
-    std::vector<double> rows;
-    for (size_t i = 0; i < ser.rows(); ++i) rows.insert(rows.end(), ser.row_at(i).begin(), ser.row_at(i).end());
-    f.write("series", rows.data(), {ser.rows(), ser.names().size()});
-    std::string names;
-    for (const auto& n : ser.names()) names += (names.empty() ? "" : ",") + n;
-    f.write("series_columns", names.data(), {names.size()});
-  }
-
-  static void load(Simulation& s, h5::File& f) {
-    Engine& e = s.engine;
-    s.time = f.attr_num("time");
-    s.step = long(f.attr_num("step"));
-    s.stage = int(f.attr_num("stage"));
-    s.snapshot_index_ = int(f.attr_num("snapshot_index"));
-    s.next_snapshot_ = f.attr_num("next_snapshot");
-    s.next_checkpoint_ = f.attr_num("next_checkpoint");
-    s.total_iterations = long(f.attr_num("total_iterations"));
-    s.total_steps_solved = long(f.attr_num("total_steps_solved"));
-    s.max_penetration = f.attr_num("max_penetration");
-    s.max_contacts = int(f.attr_num("max_contacts"));
-    s.max_iterations_seen = int(f.attr_num("max_iterations_seen"));
-    s.total_splits = long(f.attr_num("total_splits"));
-    s.unconverged_steps = long(f.attr_num("unconverged_steps"));
-    s.cycles = f.has_attr("cycles") ? long(f.attr_num("cycles")) : 0;  // older checkpoints have none
-    s.projected = f.has_attr("projected") ? long(f.attr_num("projected")) : 0;
-    s.worst_error = f.attr_num("worst_error");
-    s.max_overlap = f.attr_num("max_overlap");
-    auto opt = [&](const char* name, double def) { return f.has_attr(name) ? f.attr_num(name) : def; };
-    auto& at = s.overlap_at;
-    s.overlap_since = opt("overlap_since", s.max_overlap);
-    at.depth = opt("overlap_depth", 0);
-    at.time = opt("overlap_time", 0);
-    at.x = opt("overlap_x", 0);
-    at.y = opt("overlap_y", 0);
-    at.step = long(opt("overlap_step", 0));
-    at.a = int(opt("overlap_a", -1));
-    at.b = int(opt("overlap_b", -1));
-    s.has_e0 = opt("has_e0", 0) != 0;
-    s.e0 = opt("e0", 0);
-    s.ep0 = opt("ep0", 0);
-    s.m0 = opt("m0", 0);
-    s.ed_min = opt("ed_min", 0);
-    s.ed_min_time = opt("ed_min_time", 0);
-    s.removed = long(opt("removed", 0));
-    s.removed_mass = opt("removed_mass", 0);
-    s.removed_energy = opt("removed_energy", 0);
-    e.r_min = f.attr_num("r_min");
-    auto marks = f.dims("stage_marks");
-    s.stage_marks.assign(marks[0], 0.0);
-    if (marks[0]) f.read("stage_marks", s.stage_marks.data());
-    if (f.exists("xdmf")) {
-      s.xdmf_.assign(f.dims("xdmf")[0], '\0');
-      if (!s.xdmf_.empty()) f.read("xdmf", s.xdmf_.data());
-    } else {  // checkpoints written before held it as an attribute
-      hid_t a = H5Aopen(f.id(), "xdmf", H5P_DEFAULT);
-      hid_t t = H5Aget_type(a);
-      std::string buf(H5Tget_size(t), '\0');
-      H5Aread(a, t, buf.data());
-      H5Tclose(t);
-      H5Aclose(a);
-      s.xdmf_ = buf.c_str();
-    }
-    auto& b = e.bodies;
-    b.q = f.read_view<vec3_v>("bodies/q", "Bodies::q");
-    b.n = int(b.q.extent(0));
-    b.v = f.read_view<vec3_v>("bodies/v", "Bodies::v");
-    b.v_free = vec3_v("Bodies::v_free", b.n);
-    b.inv_mass = f.read_view<real_v>("bodies/inv_mass", "Bodies::inv_mass");
-    b.inv_inertia = f.read_view<real_v>("bodies/inv_inertia", "Bodies::inv_inertia");
-    b.mass = f.read_view<real_v>("bodies/mass", "Bodies::mass");
-    b.inertia = f.read_view<real_v>("bodies/inertia", "Bodies::inertia");
-    b.reach = f.read_view<real_v>("bodies/reach", "Bodies::reach");
-    b.flags = f.read_view<int_v>("bodies/flags", "Bodies::flags");
-    b.disk_begin = f.read_view<int_v>("bodies/disk_begin", "Bodies::disk_begin");
-    b.force = vec3_v("Bodies::force", b.n);
-    auto& d = e.disks;
-    d.body = f.read_view<int_v>("disks/body", "Disks::body");
-    d.n = int(d.body.extent(0));
-    d.offset = f.read_view<vec2_v>("disks/offset", "Disks::offset");
-    d.radius = f.read_view<real_v>("disks/radius", "Disks::radius");
-    d.material = f.read_view<int_v>("disks/material", "Disks::material");
-    d.force = f.read_view<vec2_v>("disks/force", "Disks::force");
-    d.x = vec2_v("Disks::x", d.n);
-    auto& sg = e.segments;
-    sg.ends = f.read_view<vec4_v>("segments/ends", "Segments::ends");
-    sg.n = int(sg.ends.extent(0));
-    sg.material = f.read_view<int_v>("segments/material", "Segments::material");
-    sg.active = f.read_view<int_v>("segments/active", "Segments::active");
-    sg.gate = f.read_view<int_v>("segments/gate", "Segments::gate");
-    e.warm.n = int(f.attr_num("warm_n"));
-    e.warm.dt = f.attr_num("warm_dt");
-    e.warm.key = f.read_view<key_v>("warm_key", "Engine::old_key");
-    e.warm.impulse = f.read_view<vec2_v>("warm_impulse", "Engine::old_impulse");
-    auto& col = e.colouring();
-    col.prev_n_ = 0;  // checkpoints written before incremental colours: colour afresh
-    if (f.exists("colour_key")) {
-      col.prev_n_ = int(f.attr_num("colour_n"));
-      col.fresh_colours_ = int(f.attr_num("colour_fresh"));
-      col.prev_key_ = f.read_view<key_v>("colour_key", "Colouring::prev_key");
-      col.prev_colour_ = f.read_view<int_v>("colour", "Colouring::prev_colour");
-    }
-    e.contacts = Contacts();
-    refresh_disks(b, d);
-    load_series(s, f);
-  }
-
-  // The series is matched to this version's columns by name: a column the checkpoint lacks
-  // (one added since it was written) reads NaN in the rows before the restart. Checkpoints
-  // written before the names were stored are taken as they are, or without the energy
-  // balance's `ed` column; any other width is refused as bad input.
-  static void load_series(Simulation& s, h5::File& f) {
-    auto dims = f.dims("series");
-    const size_t width = dims.size() > 1 ? dims[1] : 0;
-    std::vector<double> rows(dims[0] * width);
-    if (!rows.empty()) f.read("series", rows.data());
-    auto names = s.base_columns_;
-    names.insert(names.end(), s.extra_columns.begin(), s.extra_columns.end());
-    std::vector<std::string> stored;
-    if (f.exists("series_columns")) {
-      std::string text(f.dims("series_columns")[0], '\0');
-      if (!text.empty()) f.read("series_columns", text.data());
-      std::stringstream in(text);
-      for (std::string n; std::getline(in, n, ',');) stored.push_back(n);
-    } else if (width == names.size()) {
-      stored = names;
-    } else if (width + 1 == names.size()) {  // before the energy balance
-      stored = names;
-      stored.erase(std::find(stored.begin(), stored.end(), "ed"));
-    }
-    if (dims[0] > 0 && stored.size() != width)
-      throw DeckError("--restart: " + s.out.path("checkpoint.h5") + " holds a series of " + std::to_string(width) +
-                      " columns where this talus writes " + std::to_string(names.size()) +
-                      ": it was written by an older talus (run without --restart to start afresh)");
-    std::vector<int> from(names.size(), -1);
-    for (size_t j = 0; j < names.size(); ++j) {
-      auto it = std::find(stored.begin(), stored.end(), names[j]);
-      if (it != stored.end()) from[j] = int(it - stored.begin());
-    }
-    auto& ser = s.out.series();
-    ser = Series();
-    if (dims[0] > 0) ser.columns(names);
-    for (size_t i = 0; i < dims[0]; ++i) {
-      std::vector<double> r(names.size(), std::numeric_limits<double>::quiet_NaN());
-      for (size_t j = 0; j < names.size(); ++j)
-        if (from[j] >= 0) r[j] = rows[i * width + from[j]];
-      ser.row(r);
-    }
-  }
-};
-
-void Simulation::checkpoint() {
-  if (!out.writer()) {
-    if (on_checkpoint) on_checkpoint(nullptr);  // the other ranks take part in the gathers
-    return;
-  }
-  h5::write_atomic(out.path("checkpoint.h5"), [&](h5::File& f) {
-    CheckpointIO::save(*this, f);
-    if (on_checkpoint) on_checkpoint(&f);
-  });
-}
-
-bool Simulation::restore() {
-  std::string p = out.path("checkpoint.h5");
-  if (!std::filesystem::exists(p)) return false;
-  h5::File f(p, false);
-  CheckpointIO::load(*this, f);
-  out.log("resumed from " + p + " at t = " + std::to_string(time) + " s, step " + std::to_string(step));
-  return true;
 }
 
 }  // namespace talus

@@ -1,0 +1,201 @@
+// Checkpoints: the whole engine and run state, so that a restarted run continues bit for
+// bit. The bodies, disks and segments go through their field lists (io/state_h5.hpp).
+#include <algorithm>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+
+#include "core/deck.hpp"
+#include "io/h5.hpp"
+#include "io/state_h5.hpp"
+#include "sim/simulation.hpp"
+
+namespace talus {
+
+struct CheckpointIO {
+  static void save(Simulation& s, h5::File& f) {
+    const Engine& e = s.engine;
+    f.attr("time", s.time);
+    f.attr("step", double(s.step));
+    f.attr("stage", double(s.stage));
+    f.attr("snapshot_index", double(s.snapshot_index_));
+    f.attr("next_snapshot", s.next_snapshot_);
+    f.attr("next_checkpoint", s.next_checkpoint_);
+    f.attr("warm_n", double(e.warm.n));
+    f.attr("warm_dt", e.warm.dt);
+    f.attr("r_min", e.r_min);
+    f.write("xdmf", s.xdmf_.data(), {s.xdmf_.size()});  // a dataset: it outgrows an attribute's 64 KiB
+    f.attr("total_iterations", double(s.total_iterations));
+    f.attr("total_steps_solved", double(s.total_steps_solved));
+    f.attr("max_penetration", s.max_penetration);
+    f.attr("max_contacts", double(s.max_contacts));
+    f.attr("max_iterations_seen", double(s.max_iterations_seen));
+    f.attr("total_splits", double(s.total_splits));
+    f.attr("unconverged_steps", double(s.unconverged_steps));
+    f.attr("cycles", double(s.cycles));
+    f.attr("projected", double(s.projected));
+    f.attr("worst_error", s.worst_error);
+    f.attr("max_overlap", s.max_overlap);
+    // The overlap's place and the energy balance (older checkpoints have none).
+    const auto& at = s.overlap_at;
+    for (auto [name, v] : {std::pair<const char*, double>{"overlap_since", s.overlap_since}, {"overlap_depth", at.depth}, {"overlap_time", at.time},
+                           {"overlap_x", at.x}, {"overlap_y", at.y}, {"overlap_step", double(at.step)},
+                           {"overlap_a", double(at.a)}, {"overlap_b", double(at.b)}, {"has_e0", double(s.has_e0)},
+                           {"e0", s.e0}, {"ep0", s.ep0}, {"m0", s.m0}, {"ed_min", s.ed_min}, {"ed_min_time", s.ed_min_time}, {"removed", double(s.removed)},
+                           {"removed_mass", s.removed_mass}, {"removed_energy", s.removed_energy}})
+      f.attr(name, v);
+    f.write("stage_marks", s.stage_marks.data(), {s.stage_marks.size()});
+    h5::write_state(f, e.bodies, e.disks, e.segments);
+    f.write_view("warm_key", e.warm.key, e.warm.n);
+    f.write_view("warm_impulse", e.warm.impulse, e.warm.n);
+    const auto& col = e.colouring();
+    f.attr("colour_n", double(col.prev_n_));
+    f.attr("colour_fresh", double(col.fresh_colours_));
+    f.write_view("colour_key", col.prev_key_, col.prev_n_);
+    f.write_view("colour", col.prev_colour_, col.prev_n_);
+    const auto& ser = s.out.series();
+    std::vector<double> rows;
+    for (size_t i = 0; i < ser.rows(); ++i) rows.insert(rows.end(), ser.row_at(i).begin(), ser.row_at(i).end());
+    f.write("series", rows.data(), {ser.rows(), ser.names().size()});
+    std::string names;
+    for (const auto& n : ser.names()) names += (names.empty() ? "" : ",") + n;
+    f.write("series_columns", names.data(), {names.size()});
+  }
+
+  static void load(Simulation& s, h5::File& f) {
+    Engine& e = s.engine;
+    s.time = f.attr_num("time");
+    s.step = long(f.attr_num("step"));
+    s.stage = int(f.attr_num("stage"));
+    s.snapshot_index_ = int(f.attr_num("snapshot_index"));
+    s.next_snapshot_ = f.attr_num("next_snapshot");
+    s.next_checkpoint_ = f.attr_num("next_checkpoint");
+    s.total_iterations = long(f.attr_num("total_iterations"));
+    s.total_steps_solved = long(f.attr_num("total_steps_solved"));
+    s.max_penetration = f.attr_num("max_penetration");
+    s.max_contacts = int(f.attr_num("max_contacts"));
+    s.max_iterations_seen = int(f.attr_num("max_iterations_seen"));
+    s.total_splits = long(f.attr_num("total_splits"));
+    s.unconverged_steps = long(f.attr_num("unconverged_steps"));
+    s.cycles = f.has_attr("cycles") ? long(f.attr_num("cycles")) : 0;  // older checkpoints have none
+    s.projected = f.has_attr("projected") ? long(f.attr_num("projected")) : 0;
+    s.worst_error = f.attr_num("worst_error");
+    s.max_overlap = f.attr_num("max_overlap");
+    auto opt = [&](const char* name, double def) { return f.has_attr(name) ? f.attr_num(name) : def; };
+    auto& at = s.overlap_at;
+    s.overlap_since = opt("overlap_since", s.max_overlap);
+    at.depth = opt("overlap_depth", 0);
+    at.time = opt("overlap_time", 0);
+    at.x = opt("overlap_x", 0);
+    at.y = opt("overlap_y", 0);
+    at.step = long(opt("overlap_step", 0));
+    at.a = int(opt("overlap_a", -1));
+    at.b = int(opt("overlap_b", -1));
+    s.has_e0 = opt("has_e0", 0) != 0;
+    s.e0 = opt("e0", 0);
+    s.ep0 = opt("ep0", 0);
+    s.m0 = opt("m0", 0);
+    s.ed_min = opt("ed_min", 0);
+    s.ed_min_time = opt("ed_min_time", 0);
+    s.removed = long(opt("removed", 0));
+    s.removed_mass = opt("removed_mass", 0);
+    s.removed_energy = opt("removed_energy", 0);
+    e.r_min = f.attr_num("r_min");
+    auto marks = f.dims("stage_marks");
+    s.stage_marks.assign(marks[0], 0.0);
+    if (marks[0]) f.read("stage_marks", s.stage_marks.data());
+    if (f.exists("xdmf")) {
+      s.xdmf_.assign(f.dims("xdmf")[0], '\0');
+      if (!s.xdmf_.empty()) f.read("xdmf", s.xdmf_.data());
+    } else {  // checkpoints written before held it as an attribute
+      hid_t a = H5Aopen(f.id(), "xdmf", H5P_DEFAULT);
+      hid_t t = H5Aget_type(a);
+      std::string buf(H5Tget_size(t), '\0');
+      H5Aread(a, t, buf.data());
+      H5Tclose(t);
+      H5Aclose(a);
+      s.xdmf_ = buf.c_str();
+    }
+    h5::read_state(f, e.bodies, e.disks, e.segments);
+    e.warm.n = int(f.attr_num("warm_n"));
+    e.warm.dt = f.attr_num("warm_dt");
+    e.warm.key = f.read_view<key_v>("warm_key", "Engine::old_key");
+    e.warm.impulse = f.read_view<vec2_v>("warm_impulse", "Engine::old_impulse");
+    auto& col = e.colouring();
+    col.prev_n_ = 0;  // checkpoints written before incremental colours: colour afresh
+    if (f.exists("colour_key")) {
+      col.prev_n_ = int(f.attr_num("colour_n"));
+      col.fresh_colours_ = int(f.attr_num("colour_fresh"));
+      col.prev_key_ = f.read_view<key_v>("colour_key", "Colouring::prev_key");
+      col.prev_colour_ = f.read_view<int_v>("colour", "Colouring::prev_colour");
+    }
+    e.contacts = Contacts();
+    refresh_disks(e.bodies, e.disks);
+    load_series(s, f);
+  }
+
+  // The series is matched to this version's columns by name: a column the checkpoint lacks
+  // (one added since it was written) reads NaN in the rows before the restart. Checkpoints
+  // written before the names were stored are taken as they are, or without the energy
+  // balance's `ed` column; any other width is refused as bad input.
+  static void load_series(Simulation& s, h5::File& f) {
+    auto dims = f.dims("series");
+    const size_t width = dims.size() > 1 ? dims[1] : 0;
+    std::vector<double> rows(dims[0] * width);
+    if (!rows.empty()) f.read("series", rows.data());
+    auto names = s.base_columns_;
+    names.insert(names.end(), s.extra_columns.begin(), s.extra_columns.end());
+    std::vector<std::string> stored;
+    if (f.exists("series_columns")) {
+      std::string text(f.dims("series_columns")[0], '\0');
+      if (!text.empty()) f.read("series_columns", text.data());
+      std::stringstream in(text);
+      for (std::string n; std::getline(in, n, ',');) stored.push_back(n);
+    } else if (width == names.size()) {
+      stored = names;
+    } else if (width + 1 == names.size()) {  // before the energy balance
+      stored = names;
+      stored.erase(std::find(stored.begin(), stored.end(), "ed"));
+    }
+    if (dims[0] > 0 && stored.size() != width)
+      throw DeckError("--restart: " + s.out.path("checkpoint.h5") + " holds a series of " + std::to_string(width) +
+                      " columns where this talus writes " + std::to_string(names.size()) +
+                      ": it was written by an older talus (run without --restart to start afresh)");
+    std::vector<int> from(names.size(), -1);
+    for (size_t j = 0; j < names.size(); ++j) {
+      auto it = std::find(stored.begin(), stored.end(), names[j]);
+      if (it != stored.end()) from[j] = int(it - stored.begin());
+    }
+    auto& ser = s.out.series();
+    ser = Series();
+    if (dims[0] > 0) ser.columns(names);
+    for (size_t i = 0; i < dims[0]; ++i) {
+      std::vector<double> r(names.size(), std::numeric_limits<double>::quiet_NaN());
+      for (size_t j = 0; j < names.size(); ++j)
+        if (from[j] >= 0) r[j] = rows[i * width + from[j]];
+      ser.row(r);
+    }
+  }
+};
+
+void Simulation::checkpoint() {
+  if (!out.writer()) {
+    if (on_checkpoint) on_checkpoint(nullptr);  // the other ranks take part in the gathers
+    return;
+  }
+  h5::write_atomic(out.path("checkpoint.h5"), [&](h5::File& f) {
+    CheckpointIO::save(*this, f);
+    if (on_checkpoint) on_checkpoint(&f);
+  });
+}
+
+bool Simulation::restore() {
+  std::string p = out.path("checkpoint.h5");
+  if (!std::filesystem::exists(p)) return false;
+  h5::File f(p, false);
+  CheckpointIO::load(*this, f);
+  out.log("resumed from " + p + " at t = " + std::to_string(time) + " s, step " + std::to_string(step));
+  return true;
+}
+
+}  // namespace talus
