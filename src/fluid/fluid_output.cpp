@@ -2,6 +2,7 @@
 #include "fluid/fluid_output.hpp"
 
 #include "io/atomic.hpp"
+#include "io/xdmf.hpp"
 
 #include <hdf5.h>
 
@@ -86,36 +87,22 @@ void SnapshotWriter::write(const FluidSolver& solver, double time) {
   times_.push_back(time);
   files_.push_back(name);
 
+  using xdmf::attribute, xdmf::item;
+  const std::string scalar = "AttributeType=\"Scalar\" Center=\"Node\"";
   std::ostringstream x;
   x.precision(17);
-  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-    << "  <Grid Name=\"fluid\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (size_t k = 0; k < times_.size(); ++k) {
-    auto item = [&](const char* file, const char* set, long long rows, int cols, bool is_int) {
-      std::ostringstream s;
-      s << "<DataItem Dimensions=\"" << rows;
-      if (cols > 1) s << " " << cols;
-      s << "\" NumberType=\"" << (is_int ? "Int" : "Float") << "\" Precision=\"8\" Format=\"HDF\">"
-        << file << ":/" << set << "</DataItem>";
-      return s.str();
-    };
+    const std::string& f = files_[k];
     x << "   <Grid Name=\"step" << k << "\" GridType=\"Uniform\">\n"
       << "    <Time Value=\"" << times_[k] << "\"/>\n"
-      << "    <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << triangles_ << "\">"
-      << item("fluid_mesh.h5", "triangles", triangles_, 3, true) << "</Topology>\n"
-      << "    <Geometry GeometryType=\"XYZ\">" << item("fluid_mesh.h5", "nodes", nodes_, 3, false)
-      << "</Geometry>\n";
-    const char* f = files_[k].c_str();
-    x << "    <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">"
-      << item(f, "velocity", nodes_, 3, false) << "</Attribute>\n"
-      << "    <Attribute Name=\"pressure\" AttributeType=\"Scalar\" Center=\"Node\">"
-      << item(f, "pressure", nodes_, 1, false) << "</Attribute>\n"
-      << "    <Attribute Name=\"porosity\" AttributeType=\"Scalar\" Center=\"Node\">"
-      << item(f, "porosity", nodes_, 1, false) << "</Attribute>\n"
+      << "    " << xdmf::topology("Triangle", triangles_, item("fluid_mesh.h5", "/triangles", triangles_, 3, xdmf::Number::i64)) << "\n"
+      << "    " << xdmf::geometry_xyz(item("fluid_mesh.h5", "/nodes", nodes_, 3)) << "\n"
+      << "    " << attribute("velocity", "AttributeType=\"Vector\" Center=\"Node\"", item(f, "/velocity", nodes_, 3)) << "\n"
+      << "    " << attribute("pressure", scalar, item(f, "/pressure", nodes_, 1)) << "\n"
+      << "    " << attribute("porosity", scalar, item(f, "/porosity", nodes_, 1)) << "\n"
       << "   </Grid>\n";
   }
-  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
-  out_.write("snapshots/fluid.xdmf", x.str());
+  out_.write("snapshots/fluid.xdmf", xdmf::temporal_collection("fluid", x.str()));
 }
 
 }  // namespace talus::fluid

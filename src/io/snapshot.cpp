@@ -5,22 +5,10 @@
 
 #include "core/deck.hpp"
 #include "io/h5.hpp"
+#include "io/xdmf.hpp"
 #include "sim/simulation.hpp"
 
 namespace talus {
-
-namespace {
-
-std::string xdmf_item(const std::string& file, const std::string& set, size_t n, int cols, bool integer = false) {
-  std::ostringstream os;
-  os << "<DataItem Dimensions=\"" << n;
-  if (cols > 1) os << " " << cols;
-  os << "\" NumberType=\"" << (integer ? "Int" : "Float") << "\" Precision=\"" << (integer ? 4 : 8)
-     << "\" Format=\"HDF\">" << file << ":" << set << "</DataItem>";
-  return os.str();
-}
-
-}  // namespace
 
 void Simulation::snapshot() {
   if (!out.writer()) return;
@@ -90,20 +78,19 @@ void Simulation::snapshot() {
       f.write("contacts/normal_force", cforce.data(), {nc});
     }
   });
+  using xdmf::attribute, xdmf::item;
+  const std::string node = "Center=\"Node\"";
   std::ostringstream g;
   g << "    <Grid Name=\"disks\" GridType=\"Uniform\">\n      <Time Value=\"" << time << "\"/>\n"
-    << "      <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << nd << "\"/>\n"
-    << "      <Geometry GeometryType=\"XYZ\">" << xdmf_item(name, "/disks/xyz", nd, 3) << "</Geometry>\n"
-    << "      <Attribute Name=\"radius\" Center=\"Node\">" << xdmf_item(name, "/disks/radius", nd, 1) << "</Attribute>\n"
-    << "      <Attribute Name=\"speed\" Center=\"Node\">" << xdmf_item(name, "/disks/speed", nd, 1) << "</Attribute>\n"
-    << "      <Attribute Name=\"velocity\" Center=\"Node\" AttributeType=\"Vector\">"
-    << xdmf_item(name, "/disks/velocity", nd, 3) << "</Attribute>\n"
-    << "      <Attribute Name=\"body\" Center=\"Node\">" << xdmf_item(name, "/disks/body", nd, 1, true)
-    << "</Attribute>\n    </Grid>\n";
+    << "      " << xdmf::topology("Polyvertex", nd) << "\n"
+    << "      " << xdmf::geometry_xyz(item(name, "/disks/xyz", nd, 3)) << "\n"
+    << "      " << attribute("radius", node, item(name, "/disks/radius", nd, 1)) << "\n"
+    << "      " << attribute("speed", node, item(name, "/disks/speed", nd, 1)) << "\n"
+    << "      " << attribute("velocity", node + " AttributeType=\"Vector\"", item(name, "/disks/velocity", nd, 3)) << "\n"
+    << "      " << attribute("body", node, item(name, "/disks/body", nd, 1, xdmf::Number::i32)) << "\n"
+    << "    </Grid>\n";
   xdmf_ += g.str();
-  std::string doc = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-                    "  <Grid Name=\"grains\" GridType=\"Collection\" CollectionType=\"Temporal\">\n" +
-                    xdmf_ + "  </Grid>\n </Domain>\n</Xdmf>\n";
+  const std::string doc = xdmf::temporal_collection("grains", xdmf_);
   write_atomic(out.path("snapshots/grains.xdmf"), doc);
   ++snapshot_index_;
 }
