@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Tables and Pareto plots of the speed/accuracy study (run_accuracy.sh).
 
 usage: accuracy_table.py OUT_DIR VARIANTS_TXT PREFIX
@@ -17,13 +17,32 @@ import statistics
 import sys
 
 MEASURES = [("runout", "collapse.runout"), ("Hf/H0", "collapse.Hf_over_H0"), ("t_r/tau", "collapse.t_r_over_tau"),
-            ("t_f/tau", "collapse.t_f_over_tau"), ("Ed/Ep0", None), ("overlap/d", "overlap.max_over_d"),
+            ("t_f/tau", "collapse.t_f_over_tau"), ("Ed/Ep0", None), ("overlap/d", None),
             ("anisotropy", "fabric.anisotropy")]
+
+
+def collapse_overlap(run, sm):
+    """Largest overlap measured from the positions in the collapse (series rows from 0.01 s
+    after the release), over d: the released sample's own overlap, the same for every
+    variant of a seed, is left out."""
+    if not sm.get("overlap.max_over_d"):
+        return float("nan")
+    d = sm["overlap.max"] / sm["overlap.max_over_d"]
+    t0 = sm["collapse.t_release"] + 0.01
+    rows = read_rows(run + "/series.csv")
+    return max((float(r["overlap"]) for r in rows if float(r["time"]) >= t0), default=float("nan")) / d
+
+
+def read_rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
 
 
 def value(sm, name, key):
     if name == "Ed/Ep0":
         return sm["energy.Ed_final"] / sm["energy.Ep0"]
+    if name == "overlap/d":
+        return sm["_overlap"]
     v = sm.get(key)
     return float("nan") if v is None else float(v)
 
@@ -47,6 +66,7 @@ def main(out_dir, variants_txt, prefix):
                 if os.path.exists(p):
                     sm = json.load(open(p))
                     if sm.get("status") == "done":
+                        sm["_overlap"] = collapse_overlap(os.path.join(out_dir, entry), sm)
                         runs[(v, int(entry[len(v) + 2:]))] = sm
     seeds = sorted({s for (v, s) in runs if v == "reference"})
     if not seeds:
@@ -61,7 +81,8 @@ def main(out_dir, variants_txt, prefix):
             continue
         ref = runs[("reference", s)]
         if sm.get("sample.state_hash") != ref.get("sample.state_hash"):
-            sys.exit(f"accuracy_table: {v} seed {s} released another sample than the reference")
+            print(f"accuracy_table: {v} seed {s} released another sample than the reference: left out")
+            continue
         row = {"variant": v, "seed": s, "wall_s": sm["wall_seconds"], "iterations": sm["nscd.total_iterations"],
                "steps": sm["steps"]}
         for name, key in MEASURES:
@@ -75,6 +96,7 @@ def main(out_dir, variants_txt, prefix):
         w.writeheader()
         w.writerows(rows)
     base = {r["seed"]: r["wall_s"] for r in rows if r["variant"] == "none"}
+    base_it = {r["seed"]: r["iterations"] for r in rows if r["variant"] == "none"}
     summary = []
     for v in names:
         rs = [r for r in rows if r["variant"] == v]
@@ -84,6 +106,8 @@ def main(out_dir, variants_txt, prefix):
                 "wall_s_median": statistics.median(r["wall_s"] for r in rs),
                 "cost_vs_none": statistics.median(r["wall_s"] / base[r["seed"]] for r in rs if r["seed"] in base)
                 if any(r["seed"] in base for r in rs) else float("nan"),
+                "iterations_vs_none": statistics.median(r["iterations"] / base_it[r["seed"]] for r in rs
+                                                        if r["seed"] in base_it) if base_it else float("nan"),
                 "iterations_median": statistics.median(r["iterations"] for r in rs)}
         for name, _ in MEASURES:
             errs = [abs(r["err " + name]) for r in rs]
@@ -95,11 +119,14 @@ def main(out_dir, variants_txt, prefix):
         w = csv.DictWriter(f, fieldnames=list(summary[0].keys()))
         w.writeheader()
         w.writerows(summary)
-    print(f"{'variant':10s} {'cost':>6s} " + " ".join(f"{n:>11s}" for n, _ in MEASURES))
-    print(f"{'spread':10s} {'':>6s} " + " ".join(f"{spread[n]:11.3g}" for n, _ in MEASURES))
+    print(f"{'variant':10s} {'wall':>6s} {'iter':>6s} " + " ".join(f"{n:>11s}" for n, _ in MEASURES))
+    print(f"{'spread':10s} {'':>6s} {'':>6s} " + " ".join(f"{spread[n]:11.3g}" for n, _ in MEASURES))
     for s in summary:
-        print(f"{s['variant']:10s} {s['cost_vs_none']:6.2f} " +
+        print(f"{s['variant']:10s} {s['cost_vs_none']:6.2f} {s['iterations_vs_none']:6.2f} " +
               " ".join(f"{s['|err| ' + n]:11.3g}" for n, _ in MEASURES))
+    print("mean value:")
+    for s in summary:
+        print(f"{s['variant']:10s} {'':>6s} {'':>6s} " + " ".join(f"{s['value ' + n]:11.3g}" for n, _ in MEASURES))
     plot(summary, prefix + ".png")
 
 
@@ -109,8 +136,10 @@ def plot(summary, path):
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(2, 4, figsize=(14, 6.5))
     for ax, (name, _) in zip(axes.flat, MEASURES):
-        pts = [(s["cost_vs_none"], s["|err|/spread " + name], s["variant"]) for s in summary
-               if s["variant"] != "reference"]
+        # The overlap has an absolute target (1 % of d), not a seed spread.
+        absolute = name == "overlap/d"
+        pts = [(s["iterations_vs_none"], s[("value " if absolute else "|err|/spread ") + name], s["variant"])
+               for s in summary if s["variant"] != "reference"]
         for x, y, v in pts:
             ax.plot(x, y, "o", color="C0")
             ax.annotate(v, (x, y), fontsize=7, xytext=(3, 3), textcoords="offset points")
@@ -121,11 +150,11 @@ def plot(summary, path):
                 best = y
         if front:
             ax.plot(*zip(*front), "-", color="C1", lw=1)
-        ax.axhline(1.0, color="grey", ls="--", lw=0.8)
+        ax.axhline(0.01 if absolute else 1.0, color="grey", ls="--", lw=0.8)
         ax.set_xscale("log")
-        ax.set_title(name, fontsize=9)
-        ax.set_xlabel("wall time / none", fontsize=8)
-        ax.set_ylabel("|error| / seed spread", fontsize=8)
+        ax.set_title(name + (" in the collapse (dashed: 1 %)" if absolute else ""), fontsize=9)
+        ax.set_xlabel("NSCD iterations / none", fontsize=8)
+        ax.set_ylabel("largest overlap / d" if absolute else "|error| / seed spread", fontsize=8)
     axes.flat[-1].axis("off")
     fig.suptitle("speed against accuracy: error against the reference of the same sample (dashed: seed spread)")
     fig.tight_layout()

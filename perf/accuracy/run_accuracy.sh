@@ -33,4 +33,4 @@ while IFS='|' read -r variant sets; do
     "$talus" run "$deck" --out "$run" --quiet --kokkos-threads=1 "${args[@]}" || echo "   exit $?"
   done
 done < "$here/variants.txt"
-python3 "$here/accuracy_table.py" "$out" "$here/variants.txt" "$root/perf/results/accuracy_$name"
+/usr/bin/python3 "$here/accuracy_table.py" "$out" "$here/variants.txt" "$root/perf/results/accuracy_$name"
