@@ -11,6 +11,7 @@
 
 #include <algorithm>
 
+#include "kernels/common/scan.hpp"
 #include "kernels/common/search.hpp"
 #include "kernels/types.hpp"
 
@@ -34,15 +35,8 @@ struct Incidence {
       if (cb(k, 0) >= 0) Kokkos::atomic_increment(&cur(cb(k, 0)));
       Kokkos::atomic_increment(&cur(cb(k, 1)));
     });
-    int total = 0;
-    Kokkos::parallel_scan(
-        "Incidence::offsets", range_t(0, nbodies),
-        KOKKOS_LAMBDA(int b, int& acc, bool final) {
-          if (final) st(b) = acc;
-          acc += cur(b);
-          if (final && b == nbodies - 1) st(nbodies) = acc;
-        },
-        total);
+    const int total =
+        exclusive_scan("Incidence::offsets", nbodies, st, KOKKOS_LAMBDA(int b) { return cur(b); });
     if (int(list.extent(0)) < total) list = int_v("Incidence::list", total + total / 2 + 16);
     Kokkos::deep_copy(cursor, 0);
     auto li = list;
@@ -236,15 +230,7 @@ struct Colouring {
     });
     auto cs = colour_start;
     const int nc = ncolours;
-    int total = 0;
-    Kokkos::parallel_scan(
-        "Colouring::colour_offsets", range_t(0, nc),
-        KOKKOS_LAMBDA(int k, int& acc, bool final) {
-          if (final) cs(k) = acc;
-          acc += count(k);
-          if (final && k == nc - 1) cs(nc) = acc;
-        },
-        total);
+    exclusive_scan("Colouring::colour_offsets", nc, cs, KOKKOS_LAMBDA(int k) { return count(k); });
     Kokkos::deep_copy(count, 0);
     auto ord = order;
     Kokkos::parallel_for("Colouring::group", range_t(0, c.n), KOKKOS_LAMBDA(int k) {

@@ -5,6 +5,7 @@
 // in key order whatever the thread count, and warm start is a binary search.
 #include <Kokkos_Sort.hpp>
 
+#include "kernels/common/scan.hpp"
 #include "kernels/grains/integrate.hpp"
 #include "kernels/types.hpp"
 
@@ -234,15 +235,8 @@ inline void Detector::run(const Bodies& b, const Disks& d, const Segments& s, co
                    [&](int, double, double, double, double, double) { ++n; });
     rc(i) = n;
   });
-  int total = 0;
-  Kokkos::parallel_scan(
-      "Detect::offsets", range_t(0, d.n),
-      KOKKOS_LAMBDA(int i, int& acc, bool final) {
-        if (final) rs(i) = acc;
-        acc += rc(i);
-        if (final && i == d.n - 1) rs(d.n) = acc;
-      },
-      total);
+  const int total =
+      exclusive_scan("Detect::offsets", d.n, rs, KOKKOS_LAMBDA(int i) { return rc(i); });
   reserve_contacts(c, total);
   c.n = total;
   const ContactWriter write(b, d, s, m, c);

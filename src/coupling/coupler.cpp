@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "fluid/fluid_solver.hpp"
+#include "kernels/fluid/p1.hpp"
 #include "core/model.hpp"
 
 namespace talus {
@@ -28,8 +29,9 @@ Coupler::Coupler(const fluid::Mesh& mesh, const CouplingParams& p) : params(p) {
   double area = 0;
   for (int e = 0; e < nt; ++e) {
     int a = int(mesh.tri[3 * e]), b = int(mesh.tri[3 * e + 1]), c = int(mesh.tri[3 * e + 2]);
-    const double j =
-        (x(b, 0) - x(a, 0)) * (x(c, 1) - x(a, 1)) - (x(c, 0) - x(a, 0)) * (x(b, 1) - x(a, 1));
+    const double xe[3][2] = {{x(a, 0), x(a, 1)}, {x(b, 0), x(b, 1)}, {x(c, 0), x(c, 1)}};
+    double grad[3][2];
+    const double j = p1_gradients(xe, grad);
     if (j < 0) std::swap(b, c);  // the kernels want counter-clockwise elements
     tri(e, 0) = a;
     tri(e, 1) = b;

@@ -22,7 +22,7 @@ struct CouplingParams {
   // Total pressure form: the fluid sees -grad p, so the reaction carries +V_d grad p of
   // every disk; phase form (-phi grad p): the pressure share is already in the fluid.
   fluid::PressureForm pressure_form = fluid::PressureForm::Total;
-  // Semi-implicit drag (physics.md, ref [49]): the fluid gets K (U - v/phi) through
+  // Semi-implicit drag (the paper's ref. [49], docs/coupling.md): the fluid gets K (U - v/phi) through
   // FluidSolver::set_drag, implicit in v, instead of the explicit reaction of the drag;
   // explicit drag is unstable once dt_f exceeds about rho_f phi / K (~1 ms in dense packs).
   bool implicit_drag = true;

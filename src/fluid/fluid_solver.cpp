@@ -672,7 +672,10 @@ PointValues FluidSolver::sample(const std::vector<double>& points) const {
       const double* x0 = &mesh_.x[2 * n[0]];
       const double* x1 = &mesh_.x[2 * n[1]];
       const double* x2 = &mesh_.x[2 * n[2]];
-      const double det = (x1[0] - x0[0]) * (x2[1] - x0[1]) - (x2[0] - x0[0]) * (x1[1] - x0[1]);
+      const double xs[3][2] = {{x0[0], x0[1]}, {x1[0], x1[1]}, {x2[0], x2[1]}};
+      double b[3][2];
+      const double det = p1_gradients(xs, b);
+      // Weights by Cramer's rule (p1_barycentric rounds differently: the probes keep their bits).
       const double l1 = ((px - x0[0]) * (x2[1] - x0[1]) - (x2[0] - x0[0]) * (py - x0[1])) / det;
       const double l2 = ((x1[0] - x0[0]) * (py - x0[1]) - (px - x0[0]) * (x1[1] - x0[1])) / det;
       const double l0 = 1.0 - l1 - l2, eps = -1e-10;
@@ -680,11 +683,8 @@ PointValues FluidSolver::sample(const std::vector<double>& points) const {
       const double lam[3] = {l0, l1, l2};
       out.u[2 * k] = out.u[2 * k + 1] = out.p[k] = out.porosity[k] = 0.0;
       out.grad_p[2 * k] = out.grad_p[2 * k + 1] = 0.0;
-      const double* xs[3] = {x0, x1, x2};
       for (int a = 0; a < 3; ++a) {
-        const double* xa1 = xs[(a + 1) % 3];
-        const double* xa2 = xs[(a + 2) % 3];
-        const double bx = (xa1[1] - xa2[1]) / det, by = (xa2[0] - xa1[0]) / det;
+        const double bx = b[a][0], by = b[a][1];
         out.u[2 * k] += lam[a] * sol[kDofs * n[a]];
         out.u[2 * k + 1] += lam[a] * sol[kDofs * n[a] + 1];
         out.p[k] += lam[a] * sol[kDofs * n[a] + 2];

@@ -7,8 +7,9 @@
 //   solver.set_porosity(phi_owned);           // P1 nodal porosity in (0, 1]
 //   solver.set_momentum_source(f_owned);      // nodal force density (N/m^3), e.g. minus
 //                                             // the drag of the grains projected with P1
+//   solver.set_drag(K_owned, u_grain_owned);  // semi-implicit drag K (u_grain - v/phi)
 //   solver.step(dt);
-//   solver.sample(points, u, p, grad_p);      // fields at disk centres
+//   solver.sample(points);                    // u, p, grad p, phi at points (host probes)
 // Nodal fields are given on the owned nodes of this rank, in owned_nodes() order.
 #include <mpi.h>
 
@@ -20,7 +21,7 @@
 
 #include "fluid/assembly.hpp"
 #include "fluid/fluid_config.hpp"
-#include "fluid/fluid_types.hpp"
+#include "kernels/fluid/types.hpp"
 #include "fluid/linear_solver.hpp"
 #include "fluid/mesh.hpp"
 

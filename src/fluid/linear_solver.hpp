@@ -8,7 +8,7 @@
 #include <string>
 
 #include "fluid/fluid_config.hpp"
-#include "fluid/fluid_types.hpp"
+#include "kernels/fluid/types.hpp"
 
 namespace talus {
 struct Deck;

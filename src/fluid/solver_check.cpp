@@ -13,7 +13,7 @@
 
 #include "core/deck.hpp"
 #include "fluid/fluid_config.hpp"
-#include "fluid/fluid_types.hpp"
+#include "kernels/fluid/types.hpp"
 #include "fluid/linear_solver.hpp"
 #include "fluid/mesh.hpp"
 

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "fluid/fluid_output.hpp"
+#include "kernels/fluid/p1.hpp"
 
 namespace talus::fluid {
 
@@ -74,19 +75,14 @@ KovasznayErrors kovasznay_errors(const FluidSolver& s, double re) {
   for (int pass = 0; pass < 2; ++pass) {
     for (long long t = 0; t < m.num_triangles(); ++t) {
       const long long* n = &m.tri[3 * t];
-      const double* xs[3] = {&m.x[2 * n[0]], &m.x[2 * n[1]], &m.x[2 * n[2]]};
-      const double det = (xs[1][0] - xs[0][0]) * (xs[2][1] - xs[0][1]) -
-                         (xs[2][0] - xs[0][0]) * (xs[1][1] - xs[0][1]);
-      const double A = 0.5 * std::abs(det);
+      const double xs[3][2] = {{m.x[2 * n[0]], m.x[2 * n[0] + 1]},
+                               {m.x[2 * n[1]], m.x[2 * n[1] + 1]},
+                               {m.x[2 * n[2]], m.x[2 * n[2] + 1]}};
       double b[3][2], G[2][2] = {{0, 0}, {0, 0}};
-      for (int a = 0; a < 3; ++a) {
-        const double* x1 = xs[(a + 1) % 3];
-        const double* x2 = xs[(a + 2) % 3];
-        b[a][0] = (x1[1] - x2[1]) / det;
-        b[a][1] = (x2[0] - x1[0]) / det;
+      const double A = 0.5 * std::abs(p1_gradients(xs, b));
+      for (int a = 0; a < 3; ++a)
         for (int i = 0; i < 2; ++i)
           for (int j = 0; j < 2; ++j) G[i][j] += sol[kDofs * n[a] + i] * b[a][j];
-      }
       for (const auto& q : kQ7) {
         double x = 0, y = 0, u[2] = {0, 0}, p = 0;
         for (int a = 0; a < 3; ++a) {

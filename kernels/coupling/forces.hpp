@@ -1,0 +1,126 @@
+#pragma once
+// Fluid forces on the disks (drag at the disk centre and the pressure gradient, summed
+// per grain by the grain engine) and their reaction on the mesh nodes (docs/coupling.md).
+#include "kernels/coupling/drag.hpp"
+#include "kernels/coupling/locate.hpp"
+
+namespace talus {
+
+// Nodal fields the forces read: superficial velocity, pressure, porosity.
+struct NodalFluid {
+  vec2_v v;
+  real_v p;
+  real_v phi;
+};
+
+struct FluidProps {
+  double rho = 1000, eta = 1e-3;
+};
+
+// Per-disk drag coefficient k (f_d = k w) and centre velocity, for the fluid's
+// semi-implicit drag.
+struct DiskDrag {
+  real_v k;
+  vec2_v u;
+};
+
+// Per-disk drag (at the interpolated v/phi and phi) and pressure-gradient force
+// -pi r^2 grad p (grad p constant on the element). Disks outside the mesh get none.
+// phi_disk receives the interpolated porosity (diagnostics, tests); dd (if allocated)
+// the drag coefficient and the disk-centre velocity.
+inline void disk_forces(const CouplingMesh& m, const Bodies& b, const Disks& d,
+                        const DiskLocation& loc, const NodalFluid& fl, FluidProps props,
+                        const vec2_v& drag, const vec2_v& pressure, const real_v& phi_disk,
+                        DiskDrag dd = DiskDrag()) {
+  const bool keep = dd.k.extent(0) > 0;
+  auto q = b.q, bv = b.v;
+  auto body = d.body;
+  auto x = d.x;
+  auto radius = d.radius;
+  auto elem = loc.elem;
+  auto wgt = loc.weight;
+  Kokkos::parallel_for(
+      "Coupling::disk_forces", range_t(0, d.n), KOKKOS_LAMBDA(int i) {
+        const int e = elem(i);
+        if (e < 0) {
+          drag(i, 0) = drag(i, 1) = pressure(i, 0) = pressure(i, 1) = phi_disk(i) = 0.0;
+          if (keep) dd.k(i) = dd.u(i, 0) = dd.u(i, 1) = 0.0;
+          return;
+        }
+        double vx = 0, vy = 0, phi = 0, gpx = 0, gpy = 0;
+        for (int a = 0; a < 3; ++a) {
+          const int n = m.tri(e, a);
+          vx += wgt(i, a) * fl.v(n, 0);
+          vy += wgt(i, a) * fl.v(n, 1);
+          phi += wgt(i, a) * fl.phi(n);
+        }
+        // grad p = sum_a p_a grad N_a, grad N_0 = -(grad N_1 + grad N_2).
+        const double p0 = fl.p(m.tri(e, 0)), p1 = fl.p(m.tri(e, 1)), p2 = fl.p(m.tri(e, 2));
+        gpx = (p1 - p0) * m.grad(e, 0) + (p2 - p0) * m.grad(e, 2);
+        gpy = (p1 - p0) * m.grad(e, 1) + (p2 - p0) * m.grad(e, 3);
+        // Velocity of the disk centre: body velocity plus omega x lever arm.
+        const int k = body(i);
+        const double rx = x(i, 0) - q(k, 0), ry = x(i, 1) - q(k, 1);
+        const double ux = bv(k, 0) - bv(k, 2) * ry, uy = bv(k, 1) + bv(k, 2) * rx;
+        double f[2], kd = 0;
+        drag_force(props.rho, props.eta, 2 * radius(i), phi, vx / phi - ux, vy / phi - uy, f, &kd);
+        if (keep) {
+          dd.k(i) = kd;
+          dd.u(i, 0) = ux;
+          dd.u(i, 1) = uy;
+        }
+        drag(i, 0) = f[0];
+        drag(i, 1) = f[1];
+        const double vol = M_PI * radius(i) * radius(i);
+        pressure(i, 0) = -vol * gpx;
+        pressure(i, 1) = -vol * gpy;
+        phi_disk(i) = phi;
+      });
+}
+
+// Reaction on the fluid as a nodal force density (N/m^3 per unit depth):
+// s_n = -sum_i w_n(i) (c1 f1_i + c2 f2_i) / A_n, so sum_n s_n A_n = -sum_i (c1 f1_i + c2 f2_i).
+inline void reaction(const CouplingMesh& m, const DiskLocation& loc, const vec2_v& f1, double c1,
+                     const vec2_v& f2, double c2, const vec2_v& source) {
+  auto na = m.node_area;
+  Kokkos::parallel_for(
+      "Coupling::reaction", range_t(0, m.n_nodes), KOKKOS_LAMBDA(int n) {
+        double sx = 0, sy = 0;
+        visit_node_disks(m, loc, n, [&](int i, double w) {
+          sx += w * (c1 * f1(i, 0) + c2 * f2(i, 0));
+          sy += w * (c1 * f1(i, 1) + c2 * f2(i, 1));
+        });
+        source(n, 0) = -sx / na(n);
+        source(n, 1) = -sy / na(n);
+      });
+}
+
+// Semi-implicit drag on the fluid: K_n = sum_i w_n(i) k_i / A_n and the k-weighted grain
+// velocity U_n, so that K_n (U_n - v_n/phi_n) is the nodal density of sum_i k_i (u_i - v/phi).
+inline void drag_to_nodes(const CouplingMesh& m, const DiskLocation& loc, const DiskDrag& dd,
+                          const real_v& K, const vec2_v& U) {
+  auto na = m.node_area;
+  Kokkos::parallel_for(
+      "Coupling::drag_to_nodes", range_t(0, m.n_nodes), KOKKOS_LAMBDA(int n) {
+        double k = 0, ux = 0, uy = 0;
+        visit_node_disks(m, loc, n, [&](int i, double w) {
+          k += w * dd.k(i);
+          ux += w * dd.k(i) * dd.u(i, 0);
+          uy += w * dd.k(i) * dd.u(i, 1);
+        });
+        K(n) = k / na(n);
+        U(n, 0) = k > 0 ? ux / k : 0.0;
+        U(n, 1) = k > 0 ? uy / k : 0.0;
+      });
+}
+
+// out = a + b (per disk: the total fluid force handed to the grain engine).
+inline void add_forces(const vec2_v& a, const vec2_v& b, const vec2_v& out) {
+  Kokkos::parallel_for(
+      "Coupling::add_forces", range_t(0, int(out.extent(0))), KOKKOS_LAMBDA(int i) {
+        out(i, 0) = a(i, 0) + b(i, 0);
+        out(i, 1) = a(i, 1) + b(i, 1);
+      });
+}
+
+}  // namespace talus
