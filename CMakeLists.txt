@@ -49,7 +49,7 @@ add_executable(talus src/app/main.cpp)
 target_link_libraries(talus PRIVATE talus_core)
 target_compile_options(talus PRIVATE ${TALUS_WARNINGS})
 install(TARGETS talus)
-install(FILES tools/talus_plot.py DESTINATION share/talus)
+install(FILES tools/talus_plot.py tools/talus_read.py DESTINATION share/talus)
 
 enable_testing()
 add_subdirectory(tests)

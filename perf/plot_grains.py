@@ -1,13 +1,16 @@
 """Plot perf/results/grains.csv: step time vs grains (log-log slope), throughput, speed-up."""
-import csv
+import os
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+import talus_read  # noqa: E402
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-rows = list(csv.DictReader(open(sys.argv[1])))
+rows = talus_read.read_rows(sys.argv[1])
 fig, ax = plt.subplots(1, 3, figsize=(13, 4))
 for t in sorted({r["threads"] for r in rows}):
     sel = [r for r in rows if r["threads"] == t]

@@ -13,6 +13,9 @@ import os
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+import talus_read  # noqa: E402
+
 # Tolerances used when a key has none yet (a first --regenerate).
 DEFAULT_TOLERANCES = {
     "grains": {"atol": 0},
@@ -41,8 +44,7 @@ def main():
     r = subprocess.run([a.talus, "run", a.deck, "--out", a.out, "--quiet"], capture_output=True, text=True)
     if r.returncode != 0:
         sys.exit(f"talus run failed ({r.returncode}):\n{r.stdout}{r.stderr}")
-    with open(os.path.join(a.out, "summary.json")) as f:
-        summary = json.load(f)
+    summary = talus_read.read_summary(os.path.join(a.out, "summary.json"))
 
     ref = {"deck": os.path.basename(a.deck), "values": {}}
     if os.path.exists(a.reference):

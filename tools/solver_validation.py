@@ -2,10 +2,12 @@
 """Table of tools/solver_validation.sh: per aspect ratio and solver, the mean and the
 seed-to-seed standard deviation of runout, Hf/H0 and t_r/tau; the difference of the means
 against the legacy spread.  usage: solver_validation.py OUT_DIR"""
-import json
 import os
 import statistics
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import talus_read  # noqa: E402
 
 KEYS = [("collapse.runout", "(Lf-L0)/L0"), ("collapse.Hf_over_H0", "Hf/H0"), ("collapse.t_r_over_tau", "t_r/tau")]
 
@@ -16,7 +18,7 @@ def main(out):
     for a in (1, 4):
         runs = {}
         for solver in ("legacy", "default"):
-            runs[solver] = [json.load(open(f"{out}/a{a}_s{s}_{solver}/summary.json")) for s in (1, 2, 3)
+            runs[solver] = [talus_read.read_summary(f"{out}/a{a}_s{s}_{solver}/summary.json") for s in (1, 2, 3)
                             if os.path.exists(f"{out}/a{a}_s{s}_{solver}/summary.json")]
             runs[solver] = [r for r in runs[solver] if "collapse.runout" in r]  # finished runs only
         if min(len(r) for r in runs.values()) < 2:

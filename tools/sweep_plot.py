@@ -28,13 +28,15 @@ the delta method). A point exactly at a_c belongs to the tall branch. The fits u
 the randomly oriented columns when the table has any, else all rows.
 """
 import argparse
-import csv
 import json
 import math
 import os
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import talus_read  # noqa: E402
 
 import matplotlib
 
@@ -71,24 +73,9 @@ def to_float(x):
     return v
 
 
-def read_table(path):
-    """CSV -> dict column -> list of raw strings (stripped)."""
-    with open(path, newline="") as f:
-        rows = [r for r in csv.reader(f) if r and any(c.strip() for c in r)]
-    if not rows:
-        return {}, 0
-    header = [h.strip() for h in rows[0]]
-    body = rows[1:]
-    cols = {h: [] for h in header}
-    for r in body:
-        for i, h in enumerate(header):
-            cols[h].append(r[i].strip() if i < len(r) else "")
-    return cols, len(body)
-
-
 class Table:
     def __init__(self, path):
-        raw, self.n = read_table(path)
+        raw, self.n = talus_read.read_columns(path)
         self.raw = raw
         self.num = {k: np.array([to_float(v) for v in vals], dtype=float) for k, vals in raw.items()}
         if "aspect_ratio" in self.num:

@@ -19,7 +19,6 @@ column or file skips that figure and never stops the others.
 """
 import argparse
 import glob
-import json
 import math
 import os
 import re
@@ -27,6 +26,9 @@ import sys
 import traceback
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import talus_read  # noqa: E402
 
 import matplotlib
 
@@ -52,44 +54,6 @@ plt.rcParams.update({
 
 
 # --------------------------------------------------------------------------- input
-
-def load_series(path):
-    """series.csv -> dict name -> float array (empty dict if absent/unreadable)."""
-    if not os.path.isfile(path):
-        return {}
-    with open(path) as f:
-        header = f.readline().strip()
-        if not header:
-            return {}
-        names = [h.strip() for h in header.split(",")]
-        rows = []
-        for line in f:
-            line = line.strip()
-            if not line:
-                continue
-            vals = []
-            for tok in line.split(","):
-                try:
-                    vals.append(float(tok))
-                except ValueError:
-                    vals.append(math.nan)
-            if len(vals) < len(names):
-                vals += [math.nan] * (len(names) - len(vals))
-            rows.append(vals[: len(names)])
-    data = np.array(rows, dtype=float).reshape(-1, len(names))
-    return {n: data[:, i] for i, n in enumerate(names)}
-
-
-def load_summary(path):
-    if not os.path.isfile(path):
-        return {}
-    try:
-        with open(path) as f:
-            s = json.load(f)
-        return s if isinstance(s, dict) else {}
-    except (OSError, ValueError):
-        return {}
-
 
 def num(summary, key):
     """A finite float from the summary, or None."""
@@ -186,8 +150,8 @@ class Run:
     def __init__(self, run_dir):
         self.dir = run_dir
         self.fig_dir = os.path.join(run_dir, "figures")
-        self.s = load_series(os.path.join(run_dir, "series.csv"))
-        self.summary = load_summary(os.path.join(run_dir, "summary.json"))
+        self.s = talus_read.read_series(os.path.join(run_dir, "series.csv"))
+        self.summary = talus_read.read_summary(os.path.join(run_dir, "summary.json"), strict=False)
         self.L0 = num(self.summary, "column.L0")
         self.H0 = num(self.summary, "column.H0")
         self.tau = num(self.summary, "column.tau")

@@ -5,9 +5,11 @@ usage: collapse_row.py [--header] RUN_DIR DECK_NAME VARIANT THREADS "SETS"
 Reads RUN_DIR/summary.json (timers of this invocation), RUN_DIR/series.csv (one row per
 step in the window) and RUN_DIR/deck.yaml (the time step and the iteration cap).
 """
-import csv
-import json
+import os
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import talus_read  # noqa: E402
 
 import yaml
 
@@ -33,14 +35,12 @@ def main(argv):
         argv = argv[1:]
         print(",".join(COLS))
     run, deck, variant, threads, sets = argv
-    with open(f"{run}/summary.json") as f:
-        sm = json.load(f)
+    sm = talus_read.read_summary(f"{run}/summary.json")
     with open(f"{run}/deck.yaml") as f:
         dk = yaml.safe_load(f)["talus"]
     dt = float(dk["nscd"]["dt"])
     d = float(dk["column"]["disk_diameter"])
-    with open(f"{run}/series.csv") as f:
-        rows = list(csv.DictReader(f))
+    rows = talus_read.read_rows(f"{run}/series.csv")
     steps = int(sm["run.steps_this_invocation"])
     # The window's rows: the last `steps` step numbers (series_every = 1 in the window).
     last_step = int(float(rows[-1]["step"]))

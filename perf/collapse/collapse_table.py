@@ -2,9 +2,12 @@
 """The collapse benchmark as a markdown table: per variant and thread count, the median
 over the repeated rows of ms per step, and the iteration figures (the same in every repeat:
 the solver is deterministic).  usage: collapse_table.py collapse.csv"""
-import csv
+import os
 import statistics
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import talus_read  # noqa: E402
 
 
 def medians(rows):
@@ -15,8 +18,7 @@ def medians(rows):
 
 
 def main(src):
-    with open(src) as f:
-        rows = list(csv.DictReader(f))
+    rows = talus_read.read_rows(src)
     g = medians(rows)
     base = {(d, t): statistics.median(float(r["ms_per_step"]) for r in rs)
             for (d, v, t), rs in g.items() if v == "baseline"}

@@ -3,9 +3,12 @@
 
 usage: plot_collapse.py collapse.csv collapse.png
 """
-import csv
+import os
 import statistics
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import talus_read  # noqa: E402
 
 import matplotlib
 
@@ -14,8 +17,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def main(src, dst):
-    with open(src) as f:
-        rows = list(csv.DictReader(f))
+    rows = talus_read.read_rows(src)
     decks = sorted({r["deck"] for r in rows})
     fig, axes = plt.subplots(len(decks), 2, figsize=(12, 3.2 * len(decks) + 1), squeeze=False)
     for i, deck in enumerate(decks):

@@ -2,8 +2,11 @@
 """Plot perf/fluid/fluid_bench CSV files: assembly throughput and GMRES iterations/time
 against node count. Usage: plot_fluid_bench.py OUT.png a.csv [b.csv ...]
 (Debian's matplotlib lives under /usr/bin/python3.)"""
-import csv
+import os
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import talus_read  # noqa: E402
 
 import matplotlib
 
@@ -15,7 +18,7 @@ def main():
     out, files = sys.argv[1], sys.argv[2:]
     fig, ax = plt.subplots(1, 3, figsize=(13, 4))
     for f in files:
-        rows = list(csv.DictReader(open(f)))
+        rows = talus_read.read_rows(f)
         if not rows:
             continue
         label = "%s rank(s) x %s thread(s)" % (rows[0]["ranks"], rows[0]["threads"])

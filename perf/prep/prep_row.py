@@ -2,16 +2,19 @@
 """One CSV row of the preparation study: stage wall times from the log, sample statistics
 from summary.json and sample.h5 (porosity, H0, nematic order <cos 2 theta> of the grain axes).
 usage: prep_row.py [--header] RUN DECK VARIANT SEED THREADS "SETS" """
-import csv, json, math, re, sys
+import csv, math, os, re, sys
 
 import h5py
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import talus_read  # noqa: E402
 
 args = sys.argv[1:]
 header = args and args[0] == "--header"
 if header:
     args = args[1:]
 run, deck, variant, seed, threads, sets = args
-s = json.load(open(f"{run}/summary.json"))
+s = talus_read.read_summary(f"{run}/summary.json")
 stages = {}
 for line in open(f"{run}/log.txt"):
     m = re.search(r"(deposit|settle_frozen|settle_free) ended at t = ([0-9.e+-]+) s, E_k/\(M g d\) = ([0-9.e+-]+) "

@@ -2,9 +2,12 @@
 """Markdown table of the preparation study: per variant, the mean and spread over seeds of the
 porosity, H0 and orientation order, and the median preparation wall time.
 usage: prep_table.py perf/results/prep.csv"""
-import csv, statistics as st, sys
+import os, statistics as st, sys
 
-rows = list(csv.DictReader(open(sys.argv[1])))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import talus_read  # noqa: E402
+
+rows = talus_read.read_rows(sys.argv[1])
 by = {}
 for r in rows:
     by.setdefault((r["deck"], r["variant"]), []).append(r)
