@@ -1,6 +1,9 @@
 #pragma once
-// Settings of the fluid validation cases, shared by the tests and perf/fluid. The decks
-// inputs/fluid_<case>.yaml hold the same settings.
+// The fluid validation cases of the tests and perf/fluid are the decks
+// inputs/fluid_<case>.yaml. What a test varies (mesh size, linear solver, Reynolds number,
+// steps, solver tolerances) is set here in code, each with its reason; nothing else
+// differs from the deck.
+#include "core/deck.hpp"
 #include "fluid/fluid_config.hpp"
 
 namespace talus::fluid::cases {
@@ -17,105 +20,70 @@ inline BoundaryCondition bc(const char* group, BcType type, double vx = 0, doubl
   return b;
 }
 
-inline FluidConfig base(const std::string& name, const std::string& solver) {
-  FluidConfig c;
-  c.case_name = name;
+// The deck of `name` with the test's linear solver: errors are measured down to 1e-13,
+// so Newton runs to an absolute residual of 1e-13 (decks: 1e-12) and Belos to 1e-10.
+inline FluidConfig deck(const std::string& name, const std::string& solver) {
+  FluidConfig c =
+      config_from_deck(load_deck(std::string(TALUS_SOURCE_DIR) + "/inputs/fluid_" + name + ".yaml"));
   c.solver = solver;
-  c.steady = true;
-  c.nl_rtol = 1e-10;
   c.nl_atol = 1e-13;
   c.belos.set("Convergence Tolerance", 1e-10);
   return c;
 }
 
-// Pressure-driven channel [0, 4] x [0, 1], mu = 1, rho = 1, G = 2: u_max = 0.25.
-// Structured "Left" triangles (no mirrored cells: smallest stabilisation error).
+// Pressure-driven channel [0, 4] x [0, 1], mu = 1, G = 2, u_max = 0.25, with the deck's
+// orthogonal subscales; `ny` cells across (convergence studies).
 inline FluidConfig poiseuille(int ny, const std::string& solver = "klu2") {
-  FluidConfig c = base("poiseuille", solver);
-  c.density = 1.0;
-  c.viscosity = 1.0;
-  c.mesh.size[0] = 4.0;
-  c.mesh.size[1] = 1.0;
-  c.mesh.structured = true;
+  FluidConfig c = deck("poiseuille", solver);
   c.mesh.cells[0] = 4 * ny;
   c.mesh.cells[1] = ny;
-  c.mesh.arrangement = "Left";
-  c.bcs = {bc("bottom", BcType::NoSlip), bc("top", BcType::NoSlip),
-           bc("left", BcType::Pressure, 0, 0, Profile::Uniform, 8.0),
-           bc("right", BcType::Pressure, 0, 0, Profile::Uniform, 0.0)};
   return c;
 }
 
-// Lid-driven cavity [0,1]^2, lid speed 1, Re = 1 / viscosity; walls win at the corners.
+// The same channel without the deck's orthogonal subscales: plain P1 stabilisation, whose
+// O(h^2) error the tests measure, and the case of the rank and solver comparisons.
+inline FluidConfig poiseuille_p1(int ny, const std::string& solver = "klu2") {
+  FluidConfig c = poiseuille(ny, solver);
+  c.projection = SubscaleProjection::None;
+  c.nl_max_iterations = 30;  // the deck's 60 is for the lagged projection
+  return c;
+}
+
+// Lid-driven cavity (deck: Re = 100); n x n cells. Re > 500 takes the deck's recipe for
+// Re = 1000: cells graded towards the walls, pseudo-transient start, 80 iterations.
 inline FluidConfig cavity(int n, double re, const std::string& solver = "klu2") {
-  FluidConfig c = base("cavity", solver);
-  c.density = 1.0;
+  FluidConfig c = deck("cavity", solver);
   c.viscosity = 1.0 / re;
-  c.mesh.structured = true;
   c.mesh.cells[0] = c.mesh.cells[1] = n;
-  c.mesh.grading = re > 500 ? 0.1 : 1.0;
-  c.bcs = {bc("top", BcType::Velocity, 1.0, 0.0), bc("bottom", BcType::NoSlip),
-           bc("left", BcType::NoSlip), bc("right", BcType::NoSlip)};
-  c.pin_point[0] = 0.5;
-  c.pin_point[1] = 0.0;
-  c.pseudo_dt = re > 500 ? 0.2 : 0.0;
-  c.nl_max_iterations = 80;
+  if (re > 500) {
+    c.mesh.grading = 0.1;
+    c.pseudo_dt = 0.2;
+    c.nl_max_iterations = 80;
+  }
   return c;
 }
 
-// Kovasznay flow on [-0.5, 1] x [-0.5, 1.5], exact velocity on the whole boundary.
-inline FluidConfig kovasznay(int n, double re = 40, const std::string& solver = "klu2") {
-  FluidConfig c = base("kovasznay", solver);
-  c.density = 1.0;
-  c.viscosity = 1.0 / re;
-  c.mesh.origin[0] = -0.5;
-  c.mesh.origin[1] = -0.5;
-  c.mesh.size[0] = 1.5;
-  c.mesh.size[1] = 2.0;
-  c.mesh.structured = true;
+// Kovasznay flow at Re = 40 (deck); 3n x 4n cells (convergence studies).
+inline FluidConfig kovasznay(int n, const std::string& solver = "klu2") {
+  FluidConfig c = deck("kovasznay", solver);
   c.mesh.cells[0] = 3 * n;
   c.mesh.cells[1] = 4 * n;
-  for (const char* g : {"bottom", "right", "top", "left"})
-    c.bcs.push_back(bc(g, BcType::Velocity, 0, 0, Profile::Kovasznay));
-  c.pin_point[0] = 1.0;
-  c.pin_point[1] = 0.5;
   return c;
 }
 
-// Schafer & Turek (1996) 2D-1: U_m = 0.3, rho = 1, nu = 1e-3, Re = 20.
-inline FluidConfig cylinder(double h_cyl, double h_far, const std::string& solver = "klu2") {
-  FluidConfig c = base("cylinder", solver);
-  c.density = 1.0;
-  c.viscosity = 1e-3;
-  c.mesh.type = "channel_cylinder";
-  c.mesh.size[0] = 2.2;
-  c.mesh.size[1] = 0.41;
-  c.mesh.h = h_far;
-  c.mesh.cylinder_h = h_cyl;
-  c.mesh.growth = 0.04;
-  c.nl_rtol = 1e-7;
-  c.bcs = {bc("walls", BcType::NoSlip), bc("cylinder", BcType::NoSlip),
-           bc("inlet", BcType::Velocity, 0.3, 0.0, Profile::Parabolic),
-           bc("outlet", BcType::Outflow)};
-  return c;
+// Schafer & Turek (1996) 2D-1 with the deck's mesh, which its tolerances were set on.
+inline FluidConfig cylinder(const std::string& solver = "klu2") {
+  return deck("cylinder", solver);
 }
 
-// Closed box of water under gravity with porosity 0.6 + 0.3 sin(2 pi x) cos(2 pi y).
+// Closed box of water at rest, porosity 0.6 + 0.3 sin(2 pi x) cos(2 pi y), on an n x n
+// mesh; three steps (deck: five) show spurious currents as well. The hydrostatic
+// residual (rho g ~ 1e4) is converged to 1e-10 relative or 1e-9 absolute (deck: 1e-8).
 inline FluidConfig rest(int n, const std::string& solver = "klu2") {
-  FluidConfig c = base("rest", solver);
-  c.steady = false;
-  c.dt = 0.01;
-  c.end_time = 0.03;
-  c.density = 1000.0;
-  c.viscosity = 1e-3;
-  c.gravity[1] = -9.81;
-  c.pressure_form = PressureForm::Phase;
+  FluidConfig c = deck("rest", solver);
   c.mesh.h = 1.0 / n;
-  c.bcs = {bc("bottom", BcType::NoSlip), bc("top", BcType::Slip), bc("left", BcType::NoSlip),
-           bc("right", BcType::NoSlip)};
-  c.porosity_base = 0.6;
-  c.porosity_amplitude = 0.3;
-  c.porosity_wavelength = 1.0;
+  c.end_time = 0.03;
+  c.nl_rtol = 1e-10;
   c.nl_atol = 1e-9;
   return c;
 }

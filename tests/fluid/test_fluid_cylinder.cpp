@@ -10,7 +10,7 @@ using namespace talus::fluid;
 
 // Schafer & Turek (1996) 2D-1, Re = 20: C_D in [5.57, 5.59], C_L in [0.0104, 0.0110].
 TEST(FluidValidation, SchaferTurek2D1DragAndLift) {
-  FluidConfig c = cases::cylinder(0.001, 0.006);
+  FluidConfig c = cases::cylinder();
   FluidSolver s(c, MPI_COMM_WORLD);
   auto st = s.solve_steady();
   int rank = 0;

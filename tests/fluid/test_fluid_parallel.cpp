@@ -56,12 +56,12 @@ TEST(FluidParallel, CavityKrylovSameOnAllRankCounts) {
 }
 
 TEST(FluidParallel, ChannelWithPressureBoundarySameOnAllRankCounts) {
-  compare(cases::poiseuille(6, "belos"), 1e-8);
+  compare(cases::poiseuille_p1(6, "belos"), 1e-8);
 }
 
 // Orthogonal subscales: the projection sums element patches across the rank boundary.
 TEST(FluidParallel, OrthogonalSubscalesSameOnAllRankCounts) {
-  FluidConfig channel = cases::poiseuille(6, "belos");
+  FluidConfig channel = cases::poiseuille_p1(6, "belos");
   channel.projection = SubscaleProjection::Orthogonal;
   channel.nl_max_iterations = 60;
   compare(channel, 1e-8);

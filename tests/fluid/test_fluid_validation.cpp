@@ -1,5 +1,5 @@
 // Validation of the fluid solver against analytic solutions and published benchmarks
-// (references and tolerances: shared/design/benchmarks.md, issue 5).
+// (references: docs/fluid.md and docs/validation.md; tolerances: issue 5).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -47,7 +47,7 @@ double poiseuille_error(FluidSolver& s) {
 TEST(FluidValidation, PoiseuilleNodalErrorIsSmallAndSecondOrder) {
   double err[2], sol_klu = 0;
   for (int k = 0; k < 2; ++k) {
-    FluidSolver s(cases::poiseuille(8 << k, "klu2"), MPI_COMM_WORLD);
+    FluidSolver s(cases::poiseuille_p1(8 << k, "klu2"), MPI_COMM_WORLD);
     auto st = s.solve_steady();
     report("Poiseuille klu2", st);
     EXPECT_TRUE(st.converged);
@@ -59,7 +59,7 @@ TEST(FluidValidation, PoiseuilleNodalErrorIsSmallAndSecondOrder) {
   }
   EXPECT_LT(err[0], 1e-3);
   EXPECT_GT(std::log2(err[0] / err[1]), 2.0);
-  FluidSolver s(cases::poiseuille(8, "belos"), MPI_COMM_WORLD);
+  FluidSolver s(cases::poiseuille_p1(8, "belos"), MPI_COMM_WORLD);
   auto st = s.solve_steady();
   report("Poiseuille belos", st);
   EXPECT_TRUE(st.converged);
@@ -74,10 +74,7 @@ TEST(FluidValidation, PoiseuilleNodalErrorIsSmallAndSecondOrder) {
 // 2.5e-14 at tol 1e-12: the error follows the solver tolerance).
 TEST(FluidValidation, PoiseuilleWithOrthogonalSubscalesIsExact) {
   for (int k = 0; k < 2; ++k) {
-    FluidConfig c = cases::poiseuille(8 << k, "klu2");
-    c.projection = SubscaleProjection::Orthogonal;
-    c.nl_max_iterations = 60;
-    FluidSolver s(c, MPI_COMM_WORLD);
+    FluidSolver s(cases::poiseuille(8 << k, "klu2"), MPI_COMM_WORLD);
     auto st = s.solve_steady();
     report("Poiseuille OSS klu2", st);
     EXPECT_TRUE(st.converged);
@@ -174,7 +171,7 @@ TEST(FluidValidation, KovasznayConvergesAtExpectedRates) {
 // uniform K and grain velocity U: one backward-Euler step gives the uniform
 // v = K U / (rho / dt + K / phi) exactly (the flow is P1 and r_M vanishes).
 TEST(FluidValidation, SemiImplicitDragStepIsExact) {
-  FluidConfig c = cases::poiseuille(4);
+  FluidConfig c = cases::poiseuille_p1(4);
   c.steady = false;
   c.dt = 0.1;
   c.density = 1000.0;
