@@ -175,14 +175,14 @@ inline void Detector::bin(const Disks& d, double h) {
   auto x = d.x;
   double lo[2], hi[2];
   Kokkos::parallel_reduce(
-      "Detect::bounds", range_t(0, d.n),
+      "Detect::lower_bounds", range_t(0, d.n),
       KOKKOS_LAMBDA(int i, double& x0, double& y0) {
         if (x(i, 0) < x0) x0 = x(i, 0);
         if (x(i, 1) < y0) y0 = x(i, 1);
       },
       Kokkos::Min<double>(lo[0]), Kokkos::Min<double>(lo[1]));
   Kokkos::parallel_reduce(
-      "Detect::bounds", range_t(0, d.n),
+      "Detect::upper_bounds", range_t(0, d.n),
       KOKKOS_LAMBDA(int i, double& x1, double& y1) {
         if (x(i, 0) > x1) x1 = x(i, 0);
         if (x(i, 1) > y1) y1 = x(i, 1);

@@ -1,4 +1,4 @@
-// Physics of the dry engine against analytic references (tests/../benchmarks.md).
+// Physics of the dry engine against analytic references (docs/validation.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
