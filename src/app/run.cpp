@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <system_error>
+#include <vector>
 
 #include "app/cli.hpp"
 #include "sim/diagnostics.hpp"
@@ -19,9 +21,15 @@ namespace talus {
 
 namespace {
 
+// Installed next to the binary's prefix (<prefix>/bin/talus, <prefix>/share/talus), else
+// the source tree's copy.
 std::string plot_script() {
-  // Installed next to the binary's prefix, or the source tree's copy.
-  for (std::string p : {std::string(TALUS_SOURCE_DIR) + "/tools/talus_plot.py"})
+  std::vector<std::string> places;
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) places.push_back((exe.parent_path() / "../share/talus/talus_plot.py").lexically_normal().string());
+  places.push_back(std::string(TALUS_SOURCE_DIR) + "/tools/talus_plot.py");
+  for (const auto& p : places)
     if (std::filesystem::exists(p)) return p;
   return "";
 }
