@@ -24,11 +24,6 @@ class Simulation;
 // Scene kinds (scene/kind).
 int run_bodies(Simulation& sim, bool restart);
 int run_column(Simulation& sim, bool restart);
-// x of the far end of a column's floor: column/floor_length past the gate, or L0 (2 + 3 a).
-double column_floor_end(const Deck& deck);
-// Removes the movable grains whose centre is below y_out (column/open_end), with their
-// entries of the reference positions (src/scenes/column/removal.cpp).
-void remove_fallen(Simulation& sim, double y_out, std::vector<double>& x_ref, std::vector<double>& y_ref);
 namespace fluid {
 void run_case(const Deck& deck, Output& out);
 }

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <utility>
 #include <sstream>
 
 namespace talus {
@@ -387,6 +388,19 @@ const Schema& schema() {
   return s;
 }
 
+namespace {
+// Built on first use: the registrars run during static initialisation, in any order.
+std::vector<std::pair<std::string, DeckCheck>>& deck_checks() {
+  static std::vector<std::pair<std::string, DeckCheck>> checks;
+  return checks;
+}
+}  // namespace
+
+bool register_deck_check(const std::string& kind, DeckCheck check) {
+  deck_checks().emplace_back(kind, check);
+  return true;
+}
+
 Deck load_deck(const std::string& file, const std::vector<std::string>& overrides) {
   std::ifstream in(file);
   if (!in || std::filesystem::is_directory(file)) throw DeckError("deck " + file + ": cannot open the file");
@@ -525,7 +539,9 @@ Deck load_deck_text(const std::string& raw, const std::string& label,
   if (deck.num("nscd/overlap_projection") > 0 && deck.text("nscd/solver") != "gauss_seidel")
     throw DeckError("deck " + label + ": key 'nscd/overlap_projection': needs nscd/solver gauss_seidel (the projection "
                     "sweeps the colours of the Gauss-Seidel solve)");
-  check_scene(deck);
+  for (const std::string& kind : {std::string("*"), deck.text("scene/kind")})
+    for (const auto& [k, check] : deck_checks())
+      if (k == kind) check(deck);
   return deck;
 }
 

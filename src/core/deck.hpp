@@ -75,11 +75,15 @@ struct Deck {
   std::vector<std::string> names(const std::string& path) const;  // sublist names in order
 };
 
-// Reads, applies --set overrides ("a/b=value"), validates, fills defaults.
-// Checks across keys that the schema cannot express (src/coupling/immersed.cpp); throws DeckError.
-void check_scene(const Deck& deck);
+// Checks across keys that the schema cannot express, registered by the modules that own
+// them (a static registrar in a unit the scene links), so the deck loader knows no scene:
+// those of kind "*" run on every deck first, then those of its scene/kind. They throw
+// DeckError. Returns true, for the registrar's initialiser.
+using DeckCheck = void (*)(const Deck&);
+bool register_deck_check(const std::string& kind, DeckCheck check);
 
-// Throws DeckError.
+// Reads, applies --set overrides ("a/b=value"), validates, fills defaults, runs the
+// registered checks. Throws DeckError.
 Deck load_deck(const std::string& file, const std::vector<std::string>& overrides = {});
 Deck load_deck_text(const std::string& yaml, const std::string& label,
                     const std::vector<std::string>& overrides = {});

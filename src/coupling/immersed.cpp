@@ -8,32 +8,16 @@
 
 #include "fluid/fluid_config.hpp"
 #include "fluid/linear_solver.hpp"
-#include "app/run.hpp"
 
 namespace talus {
 
-// An immersed column: the tank holds the column and its floor, one fluid step per k grain steps.
-void check_scene(const Deck& deck) {
+namespace {
+// The fluid module's own checks, for every deck with a fluid section (any scene kind),
+// registered from here: the deck loader knows no module.
+[[maybe_unused]] const bool registered = register_deck_check("*", [](const Deck& deck) {
   if (deck.has("fluid")) fluid::check_fluid(deck);
-  if (deck.text("scene/kind") != "column" || !deck.has("fluid")) return;
-  auto bad = [&](const std::string& key, const std::string& why) {
-    throw DeckError("deck " + deck.file + ": " + key + ": " + why);
-  };
-  if (deck.text("fluid/case") != "none") bad("fluid/case", "an immersed column needs case 'none'");
-  if (deck.text("fluid/mesh/type") != "rectangle") bad("fluid/mesh/type", "an immersed column needs a rectangle tank");
-  if (deck.flag("column/open_end")) bad("column/open_end", "grains leaving the tank are removed in dry columns only");
-  if (deck.flag("fluid/steady")) bad("fluid/steady", "an immersed column is time dependent");
-  if (deck.num("physics/density") <= deck.num("fluid/density"))
-    bad("fluid/density", "must be below physics/density (grains that do not sink make no column)");
-  if (deck.num("fluid/dt") < deck.num("nscd/dt") * (1 - 1e-9))
-    bad("fluid/dt", "must be at least nscd/dt (one fluid step per k grain steps)");
-  const double floor_end = column_floor_end(deck);
-  const double H0 = deck.num("column/aspect_ratio") * deck.num("column/width");
-  auto o = deck.array("fluid/mesh/origin"), s = deck.array("fluid/mesh/size");
-  if (o[0] > 1e-12 || o[1] > 1e-12 || o[0] + s[0] < floor_end * (1 - 1e-9) || o[1] + s[1] < 1.2 * H0)
-    bad("fluid/mesh/size", "the tank [origin, origin + size] must cover the floor [0, " + std::to_string(floor_end) +
-                               "] m and 1.2 H0 = " + std::to_string(1.2 * H0) + " m of height");
-}
+});
+}  // namespace
 
 ImmersedFluid::ImmersedFluid(const Deck& deck, Output& out, double floor_end, double column_top, long release_step)
     : out_(out), release_step_(release_step) {
@@ -65,16 +49,16 @@ ImmersedFluid::ImmersedFluid(const Deck& deck, Output& out, double floor_end, do
           " m), column top " + std::to_string(column_top) + " m");
 }
 
-void ImmersedFluid::before_step(Engine& e, long step) {
-  if ((step - release_step_) % every_ != 0) return;
-  // Porosity and forces from the grains now and the fluid of the last step; the fluid
-  // then advances with them, and the grain steps until the next one hold the forces.
+void ImmersedFluid::exchange(Engine& e) {
   auto cs = coupler_->exchange(*solver_, e.bodies, e.disks);
   if (cs.clamped > max_clamped_) {
     out_.log("immersed: porosity clamped to fluid/porosity_min at " + std::to_string(cs.clamped) + " nodes");
     max_clamped_ = cs.clamped;
   }
   max_outside_ = std::max(max_outside_, long(cs.outside));
+}
+
+void ImmersedFluid::advance() {
   auto st = solver_->step(fluid_dt_);
   ++fluid_steps_;
   newton_its_ += st.iterations;

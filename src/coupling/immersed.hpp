@@ -3,6 +3,7 @@
 // and immersed runs start from identical columns), then one fluid step every k grain
 // steps with the coupling forces held in between (explicit coupling, physics.md).
 // Only a column deck with a `fluid` section builds one: a dry column has no mesh.
+// ImmersedStepper (immersed_stepper.hpp) states the coupled order of a step.
 #include <memory>
 #include <string>
 #include <utility>
@@ -21,12 +22,17 @@ namespace talus {
 class ImmersedFluid {
  public:
   // Builds the mesh, the solver (fluid at rest, hydrostatic) and the coupler; the tank
-  // was checked against the column when the deck was loaded (check_scene).
+  // was checked against the column when the deck was loaded (the column's deck check).
   ImmersedFluid(const Deck& deck, Output& out, double floor_end, double column_top, long release_step);
 
-  // Before grain step `step` (Simulation::step): a fluid step when due, every k grain
-  // steps counted from the release.
-  void before_step(Engine& e, long step);
+  // A fluid step is due before grain step `step` (Simulation::step) every k grain steps
+  // counted from the release.
+  bool due(long step) const { return (step - release_step_) % every_ == 0; }
+  // Porosity and coupling forces on the grains from the grains now and the fluid of the
+  // last step.
+  void exchange(Engine& e);
+  // The fluid advances by k grain steps with that porosity.
+  void advance();
   // Checkpoint: the solver's state, the release step (the phase of the fluid steps) and
   // the counters of the summary. save is collective (the fields are gathered); `f` is
   // null on the ranks that do not write. restore takes each rank's owned slice.

@@ -64,7 +64,8 @@ EngineSettings engine_settings(const Deck& deck) {
 
 Simulation::Simulation(const Deck& d, Output& o)
     : deck(d), out(o), engine(engine_settings(d)), dt(d.num("nscd/dt")),
-      max_grain_speed_(d.num("run/max_grain_speed")), max_overlap_(d.num("run/max_overlap")) {
+      max_grain_speed_(d.num("run/max_grain_speed")), max_overlap_(d.num("run/max_overlap")),
+      export_step_(d.integer("run/export_contact_step")) {
   wall_start_ = wall_last_progress_ = wall_now();
   base_columns_ = {"time",     "step",   "stage",   "ep",          "ekx",     "eky",     "ekr",
                    "iterations", "error", "contacts", "colours", "penetration", "substeps", "overlap", "splits", "unconverged", "ed"};
@@ -74,11 +75,15 @@ void Simulation::start() {
   write_series_row();
   next_snapshot_ = time;
   if (deck.num("run/snapshot_every") > 0) {
-    snapshot();
-    if (on_snapshot) on_snapshot();
+    write_snapshots();
     next_snapshot_ = time + deck.num("run/snapshot_every");
   }
   next_checkpoint_ = time;
+}
+
+void Simulation::write_snapshots() {
+  snapshot();
+  stepper_->snapshot(time);
 }
 
 void Simulation::write_series_row() {
@@ -121,13 +126,13 @@ void Simulation::write_series_row() {
 
 double Simulation::dissipated(const Energies& e) const {
   if (!has_e0) return 0;
-  return e0 - (ep_scale * e.ep + e.ek() + (extra_energy ? extra_energy() : 0.0)) - removed_energy;
+  return e0 - (ep_scale * e.ep + e.ek() + stepper_->kinetic_energy()) - removed_energy;
 }
 
 void Simulation::energy_reference() {
   auto e = energies(engine);
   ep0 = ep_scale * e.ep;
-  e0 = ep0 + e.ek() + (extra_energy ? extra_energy() : 0.0);
+  e0 = ep0 + e.ek() + stepper_->kinetic_energy();
   m0 = e.mass;
   has_e0 = true;
   ed_min = 0;
@@ -238,12 +243,35 @@ void Simulation::progress(double t_end) {
   out.log(os.str());
 }
 
+void Simulation::grain_step() {
+  if (step + 1 == export_step_ && out.writer()) engine.export_path = out.path("contact_problem.h5");
+  last = engine.step(dt);
+  time += dt;
+  ++step;
+  total_iterations += last.total_iterations;
+  total_steps_solved += last.substeps;
+  max_iterations_seen = std::max(max_iterations_seen, last.nscd.iterations);
+  total_splits += last.splits;
+  unconverged_steps += last.unconverged;
+  cycles += last.cycles;
+  projected += last.projected;
+  worst_error = std::max(worst_error, last.worst_error);
+  max_overlap = std::max(max_overlap, last.max_overlap);
+  if (last.max_overlap > overlap_since) {  // a new deepest overlap: where (a few times per run)
+    overlap_since = last.max_overlap;
+    overlap_at = deepest_contact();
+  }
+  max_penetration = std::max(max_penetration, last.nscd.penetration);
+  max_contacts = std::max(max_contacts, last.nscd.contacts);
+  last_error = last.nscd.error;
+  check_state();
+}
+
 Simulation::Result Simulation::advance(double t_end, const std::function<bool()>& done) {
   const int every = deck.integer("run/series_every");
   const double snap_every = deck.num("run/snapshot_every");
   const double ckpt_every = deck.num("run/checkpoint_every");
   const double max_wall = deck.num("run/max_wall_time");
-  const int export_step = deck.integer("run/export_contact_step");
   const long max_steps = deck.integer("run/max_steps");
   // Wall time of the stepping itself (perf/): every way out of this loop adds it.
   struct Stepping {
@@ -252,36 +280,13 @@ Simulation::Result Simulation::advance(double t_end, const std::function<bool()>
     ~Stepping() { total += wall_now() - t0; }
   } stepping{stepping_seconds};
   while (time < t_end - 0.5 * dt) {
-    if (step + 1 == export_step && out.writer()) engine.export_path = out.path("contact_problem.h5");
-    if (before_step) before_step();
-    last = engine.step(dt);
-    time += dt;
-    ++step;
-    total_iterations += last.total_iterations;
-    total_steps_solved += last.substeps;
-    max_iterations_seen = std::max(max_iterations_seen, last.nscd.iterations);
-    total_splits += last.splits;
-    unconverged_steps += last.unconverged;
-    cycles += last.cycles;
-    projected += last.projected;
-    worst_error = std::max(worst_error, last.worst_error);
-    max_overlap = std::max(max_overlap, last.max_overlap);
-    if (last.max_overlap > overlap_since) {  // a new deepest overlap: where (a few times per run)
-      overlap_since = last.max_overlap;
-      overlap_at = deepest_contact();
-    }
-    max_penetration = std::max(max_penetration, last.nscd.penetration);
-    max_contacts = std::max(max_contacts, last.nscd.contacts);
-    last_error = last.nscd.error;
-    check_state();
-    if (after_step) after_step();
+    stepper_->step(*this);
     if (step % every == 0) {
       write_series_row();
       if (done && done()) return Result::Condition;
     }
     if (snap_every > 0 && time >= next_snapshot_ - 1e-12) {
-      snapshot();
-      if (on_snapshot) on_snapshot();
+      write_snapshots();
       next_snapshot_ += snap_every * std::max(1.0, std::floor((time - next_snapshot_) / snap_every) + 1);
     }
     if (ckpt_every > 0 && time >= next_checkpoint_ + ckpt_every) {

@@ -1,7 +1,9 @@
 #pragma once
 // A running simulation: the engine plus time, series, snapshots, checkpoints,
-// progress lines, signals and blow-up checks. Scenes and stages drive it.
+// progress lines, signals and blow-up checks. Scenes and stages drive it; the scene's
+// stepper (sim/stepper.hpp) makes each step.
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -9,6 +11,7 @@
 #include "sim/diagnostics.hpp"
 #include "grains/engine.hpp"
 #include "io/output.hpp"
+#include "sim/stepper.hpp"
 
 namespace talus::h5 {
 class File;
@@ -33,21 +36,23 @@ class Simulation {
   // Steps until time >= t_end or until done() (asked every series row) is true.
   Result advance(double t_end, const std::function<bool()>& done = nullptr);
 
+  // The scene's stepper (a DryStepper until a scene sets another); advance() calls its
+  // step() once per step.
+  void set_stepper(std::unique_ptr<Stepper> s) { stepper_ = std::move(s); }
+  Stepper& stepper() { return *stepper_; }
+  // The grains' part of every step: one NSCD step of dt (the contact problem exported at
+  // run/export_contact_step), time, step and run totals, then BlowUp if the state is unsound.
+  void grain_step();
+
   void start();                       // first series row and snapshot at the current time
   void snapshot();                    // HDF5 + XDMF
+  void write_snapshots();             // snapshot() and the stepper's (the fluid's)
   void checkpoint();                  // out/checkpoint.h5, atomically
   bool restore();                     // from out/checkpoint.h5; false if none
   void write_series_row();
 
-  // Hooks of coupled stages: before every grain step, and with every snapshot and
-  // checkpoint (on all ranks: the fluid's are collective; the checkpoint file is given
-  // to the writing rank, null elsewhere).
-  std::function<void()> before_step;
-  std::function<void()> on_snapshot;
-  std::function<void()> after_step;  // after every step and its blow-up check (removal)
-  std::function<void(h5::File*)> on_checkpoint;
-
-  // Extra series columns (stages add front, height, fabric).
+  // Extra series columns (the column adds front, height, fabric): what the series
+  // records, orthogonal to the step, hence the scene's hook.
   std::vector<std::string> extra_columns;
   std::function<std::vector<double>()> extra_values;
 
@@ -85,11 +90,10 @@ class Simulation {
   } overlap_at;
 
   // Energy balance (and the overlap report) from energy_reference() on: E_d = E_0 - (ep_scale E_p + E_k +
-  // extra_energy()) - removed_energy, the energy dissipated; its lowest value at the
-  // series rows is kept (a scheme that injects energy drives it below 0).
+  // the stepper's kinetic energy (the fluid's)) - removed_energy, the energy dissipated; its
+  // lowest value at the series rows is kept (a scheme that injects energy drives it below 0).
   void energy_reference();
   double dissipated(const Energies& e) const;  // from energies(engine)
-  std::function<double()> extra_energy;  // the fluid's kinetic energy (immersed columns)
   double ep_scale = 1;                   // g*/g: buoyancy folded into E_p (immersed)
   bool has_e0 = false;
   double e0 = 0, ep0 = 0, m0 = 0, ed_min = 0, ed_last = 0;  // ed_last: at the last series row
@@ -105,6 +109,10 @@ class Simulation {
   void check_state();  // BlowUp when the last step is not sound
   OverlapAt deepest_contact() const;  // of the last sub-step
   double max_grain_speed_, max_overlap_;  // its limits (run/), read once
+  long export_step_;                      // run/export_contact_step
+  std::unique_ptr<Stepper> stepper_ = std::make_unique<DryStepper>();
+  // The stepper's part of the checkpoint: Simulation::checkpoint() (src/io/snapshot.cpp) calls it.
+  std::function<void(h5::File*)> on_checkpoint = [this](h5::File* f) { stepper_->save(f); };
   int snapshot_index_ = 0;
   double next_snapshot_ = 0;
   double next_checkpoint_ = 0;

@@ -3,8 +3,7 @@
 // (ep_scale E_p + E_k at removal) kept in the balance, so E_d stays the dissipated energy.
 #include <sstream>
 
-#include "app/run.hpp"
-#include "sim/simulation.hpp"
+#include "scenes/column/column.hpp"
 
 namespace talus {
 

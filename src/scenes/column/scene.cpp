@@ -1,0 +1,120 @@
+// scene/kind: column — the paper's sample generation and collapse as named stages
+// (stages.cpp): deposit artificial disks -> replace by grains -> settle (rotation frozen)
+// -> settle (free) -> release the gate -> collapse until rest. Samples are saved and
+// reused, so dry and immersed runs start from identical columns.
+#include <algorithm>
+#include <filesystem>
+#include <memory>
+
+#include "app/run.hpp"
+#include "scenes/column/column.hpp"
+
+namespace talus {
+
+namespace {
+
+// An immersed column: the tank holds the column and its floor, one fluid step per k grain steps.
+void check_immersed_column(const Deck& deck) {
+  if (!deck.has("fluid")) return;
+  auto bad = [&](const std::string& key, const std::string& why) {
+    throw DeckError("deck " + deck.file + ": " + key + ": " + why);
+  };
+  if (deck.text("fluid/case") != "none") bad("fluid/case", "an immersed column needs case 'none'");
+  if (deck.text("fluid/mesh/type") != "rectangle") bad("fluid/mesh/type", "an immersed column needs a rectangle tank");
+  if (deck.flag("column/open_end")) bad("column/open_end", "grains leaving the tank are removed in dry columns only");
+  if (deck.flag("fluid/steady")) bad("fluid/steady", "an immersed column is time dependent");
+  if (deck.num("physics/density") <= deck.num("fluid/density"))
+    bad("fluid/density", "must be below physics/density (grains that do not sink make no column)");
+  if (deck.num("fluid/dt") < deck.num("nscd/dt") * (1 - 1e-9))
+    bad("fluid/dt", "must be at least nscd/dt (one fluid step per k grain steps)");
+  const double floor_end = column_floor_end(deck);
+  const double H0 = deck.num("column/aspect_ratio") * deck.num("column/width");
+  auto o = deck.array("fluid/mesh/origin"), s = deck.array("fluid/mesh/size");
+  if (o[0] > 1e-12 || o[1] > 1e-12 || o[0] + s[0] < floor_end * (1 - 1e-9) || o[1] + s[1] < 1.2 * H0)
+    bad("fluid/mesh/size", "the tank [origin, origin + size] must cover the floor [0, " + std::to_string(floor_end) +
+                               "] m and 1.2 H0 = " + std::to_string(1.2 * H0) + " m of height");
+}
+[[maybe_unused]] const bool registered = register_deck_check("column", check_immersed_column);
+
+// Where the run starts: a checkpoint (--restart), the cached sample (column/reuse_sample)
+// ready for the release, or a fresh deposit. True when a checkpoint was resumed.
+bool start_column(ColumnRun& run, bool restart) {
+  Simulation& sim = run.sim;
+  const Deck& deck = sim.deck;
+  Output& out = sim.out;
+  bool resumed = false;
+  const bool have_sample = deck.flag("column/reuse_sample") && std::filesystem::exists(run.sample_path);
+  if (restart) {
+    // The body set differs between stages: rebuild the right one, then load the state.
+    run.col.wall_top = 0;
+    auto lattice = lattice_of_disks(deck, run.col);
+    sim.engine.build(lattice, box(run.col));
+    resumed = sim.restore();
+    if (!resumed) out.log("no checkpoint in " + out.dir() + "; starting afresh");
+  }
+  if (!resumed && have_sample) {
+    auto grains = load_sample(run.sample_path, deck.num("physics/density"));
+    lattice_of_disks(deck, run.col);
+    sim.engine.build(grains, box(run.col));
+    sim.stage = stage_index("collapse");
+    out.log("reusing sample " + run.sample_path);
+  } else if (!resumed) {
+    if (deck.flag("column/reuse_sample")) out.log("making the sample (it will be cached as " + run.sample_path + ")");
+    auto lattice = lattice_of_disks(deck, run.col);  // sets the wall height: before box()
+    sim.engine.build(lattice, box(run.col));
+    sim.stage = stage_index("deposit");
+    sim.stage_marks[kStageStart] = 0;
+    sim.start();
+  }
+  return resumed;
+}
+
+// Samples are made with their own friction (dense packing), and may be made with their own
+// sub-steps, alert distance and tolerance: the collapse's come back at the release.
+void use_preparation_settings(ColumnRun& run) {
+  Simulation& sim = run.sim;
+  const Deck& deck = sim.deck;
+  const double mu_prep = deck.num("column/preparation_friction");
+  sim.engine.set_friction(mu_prep, mu_prep);
+  run.collapse_settings = sim.engine.settings;
+  run.collapse_dt = sim.dt;
+  if (deck.num("column/preparation_dt") > 0) sim.dt = deck.num("column/preparation_dt");
+  auto& es = sim.engine.settings;
+  const double f = deck.num("column/preparation_substep_fraction"), al = deck.num("column/preparation_alert");
+  const double tp = deck.num("column/preparation_tol");
+  if (f > 0) es.substep_fraction = f;
+  if (al > 0) es.alert = al;
+  else if (f > 0) es.alert = std::max(es.alert, 2.5 * f);
+  if (tp > 0) es.tol = tp;
+  if (deck.text("column/preparation_solver") == "legacy") {
+    // Measured: every option of the fast-flow solver, each alone, loosened the oriented
+    // sample (porosity 0.199 -> 0.205-0.213) and let its brick wall fall (docs/validation.md).
+    es.omega = 1;
+    es.alternate_order = es.active_set = es.fused_sweep = es.incremental_colours = es.stagnation_exit = es.cycle_exit = false;
+    es.check_every = 1;
+    es.max_splits = 0;
+    es.overlap_projection = 0;
+  }
+}
+
+}  // namespace
+
+int run_column(Simulation& sim, bool restart) {
+  ColumnRun run(sim, draw_column(sim.deck));
+  run.sample_path = sim.deck.text("column/sample_dir") + "/sample_" + sample_key(sim.deck) + ".h5";
+  if (sim.stage_marks.size() < kStageMarks) sim.stage_marks.resize(kStageMarks, 0.0);
+  // The series hook and the stepper point into this run: reset on every way out of it.
+  struct Reset {
+    Simulation& s;
+    ~Reset() {
+      s.extra_values = nullptr;
+      s.set_stepper(std::make_unique<DryStepper>());
+    }
+  } reset{sim};
+  record_column_series(run);
+  const bool resumed = start_column(run, restart);
+  if (!(resumed && sim.stage == stage_index("collapse"))) use_preparation_settings(run);
+  return run_stages(run, resumed);
+}
+
+}  // namespace talus
