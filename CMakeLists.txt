@@ -35,19 +35,27 @@ set(TALUS_WARNINGS -Wall -Wextra)
 # src/ by module (app, core, grains, fluid, coupling, sim, scenes, io; docs/architecture.md).
 file(GLOB_RECURSE TALUS_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(REMOVE_ITEM TALUS_CORE_SOURCES ${CMAKE_SOURCE_DIR}/src/app/main.cpp)
-add_library(talus_core STATIC ${TALUS_CORE_SOURCES})
-target_include_directories(talus_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}
+# What every talus object needs (headers, libraries, definitions).
+add_library(talus_deps INTERFACE)
+target_include_directories(talus_deps INTERFACE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}
                            ${CMAKE_BINARY_DIR}/generated)
-target_include_directories(talus_core SYSTEM PUBLIC ${Trilinos_INCLUDE_DIRS} ${Trilinos_TPL_INCLUDE_DIRS}
+target_include_directories(talus_deps SYSTEM INTERFACE ${Trilinos_INCLUDE_DIRS} ${Trilinos_TPL_INCLUDE_DIRS}
                            ${HDF5_C_INCLUDE_DIRS} ${GMSH_INCLUDE_DIR})
-target_link_libraries(talus_core PUBLIC ${Trilinos_LIBRARIES} ${Trilinos_TPL_LIBRARIES} Kokkos::kokkos
+target_link_libraries(talus_deps INTERFACE ${Trilinos_LIBRARIES} ${Trilinos_TPL_LIBRARIES} Kokkos::kokkos
                       MPI::MPI_CXX ${HDF5_C_LIBRARIES} ${GMSH_LIBRARY})
+target_compile_definitions(talus_deps INTERFACE TALUS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+# An object library, not a static one: modules register their deck checks at static
+# initialisation, and a static archive would drop a unit nothing references (its checks with
+# it), so a test binary could validate decks less than talus does.
+add_library(talus_core OBJECT ${TALUS_CORE_SOURCES})
+target_link_libraries(talus_core PUBLIC talus_deps)
 target_compile_options(talus_core PRIVATE ${TALUS_WARNINGS})
-target_compile_definitions(talus_core PUBLIC TALUS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 
 add_executable(talus src/app/main.cpp)
 target_link_libraries(talus PRIVATE talus_core)
 target_compile_options(talus PRIVATE ${TALUS_WARNINGS})
+# An installed talus finds Trilinos, HDF5 and gmsh where it was linked against them.
+set_target_properties(talus PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)
 install(TARGETS talus)
 install(FILES tools/talus_plot.py tools/talus_read.py DESTINATION share/talus)
 

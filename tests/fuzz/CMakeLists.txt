@@ -26,8 +26,11 @@ unset(CMAKE_REQUIRED_LINK_OPTIONS)
 if(TALUS_HAVE_SANITIZERS)
   set(_deck_sources ${CMAKE_SOURCE_DIR}/src/core/deck.cpp ${CMAKE_SOURCE_DIR}/src/core/schema.cpp
       ${CMAKE_SOURCE_DIR}/src/core/presets.cpp ${CMAKE_SOURCE_DIR}/src/fluid/fluid_schema.cpp)
-  add_executable(deck_fuzz_asan deck_fuzz.cpp ${_deck_sources})
-  target_link_libraries(deck_fuzz_asan PRIVATE talus_core)
+  # talus_core's objects but its own (instrumented) builds of the deck sources.
+  set(_deck_objects "/(deck|schema|presets|fluid_schema)\\.cpp\\.o$")
+  add_executable(deck_fuzz_asan deck_fuzz.cpp ${_deck_sources}
+                 "$<FILTER:$<TARGET_OBJECTS:talus_core>,EXCLUDE,${_deck_objects}>")
+  target_link_libraries(deck_fuzz_asan PRIVATE talus_deps)
   target_compile_options(deck_fuzz_asan PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=undefined)
   target_link_options(deck_fuzz_asan PRIVATE -fsanitize=address,undefined)

@@ -139,8 +139,32 @@ int load(const std::string& text, const std::string& label, std::string& why) {
 
 }  // namespace
 
+// The scenes' and the fluid's deck checks register themselves at static initialisation
+// (talus_core is an object library, so every unit is linked); live_checks() proves it by a
+// deck only the immersed column's check refuses.
+bool live_checks() {
+  const std::string immersed =
+      "talus:\n  fluid:\n    density: 1000.0\n    case: cavity\n";  // column check: case must be none
+  std::string why;
+  try {
+    talus::load_deck_text(immersed, "live.yaml");
+    std::cerr << "deck_fuzz: the immersed column check is not registered in this binary\n";
+    return false;
+  } catch (const talus::DeckError& e) {
+    if (std::string(e.what()).find("fluid/case") == std::string::npos) {
+      std::cerr << "deck_fuzz: unexpected refusal: " << e.what() << "\n";
+      return false;
+    }
+  }
+  return true;
+}
+
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
+  if (!live_checks()) {
+    MPI_Finalize();
+    return 1;
+  }
   long iterations = 10000;
   unsigned long long seed = 1;
   std::string save;
