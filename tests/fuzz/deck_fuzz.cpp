@@ -54,6 +54,12 @@ std::string join(const std::vector<std::string>& ls) {
 // One to four mutations of `t`.
 std::string mutate(std::string t, std::mt19937_64& rng) {
   auto pick = [&](size_t n) { return n ? size_t(rng() % n) : 0; };
+  auto edit_line = [&](const auto& edit) {  // one random line of t, edited in place
+    auto ls = lines_of(t);
+    if (ls.empty()) return;
+    edit(ls[pick(ls.size())]);
+    t = join(ls);
+  };
   const int rounds = 1 + int(rng() % 4);
   for (int r = 0; r < rounds; ++r) {
     switch (rng() % 9) {
@@ -75,36 +81,27 @@ std::string mutate(std::string t, std::mt19937_64& rng) {
         t.insert(a, t.substr(a, n));
         break;
       }
-      case 4: case 5: {  // replace a value (after ': ') or a whole line's tail with a token
-        auto ls = lines_of(t);
-        if (ls.empty()) break;
-        auto& l = ls[pick(ls.size())];
-        auto c = l.find(": ");
-        const std::string& tok = kTokens[pick(kTokens.size())];
-        if (c != std::string::npos && rng() % 3) l = l.substr(0, c + 2) + tok;
-        else l = l.substr(0, l.find_first_not_of(' ') == std::string::npos ? 0 : l.find_first_not_of(' ')) + tok;
-        t = join(ls);
+      case 4: case 5:  // replace a value (after ': ') or a whole line's tail with a token
+        edit_line([&](std::string& l) {
+          auto c = l.find(": ");
+          const std::string& tok = kTokens[pick(kTokens.size())];
+          if (c != std::string::npos && rng() % 3) l = l.substr(0, c + 2) + tok;
+          else l = l.substr(0, l.find_first_not_of(' ') == std::string::npos ? 0 : l.find_first_not_of(' ')) + tok;
+        });
         break;
-      }
-      case 6: {  // replace a key
-        auto ls = lines_of(t);
-        if (ls.empty()) break;
-        auto& l = ls[pick(ls.size())];
-        auto b = l.find_first_not_of(' '), c = l.find(':');
-        if (b != std::string::npos && c != std::string::npos && c > b)
-          l = l.substr(0, b) + kTokens[pick(kTokens.size())] + l.substr(c);
-        t = join(ls);
+      case 6:  // replace a key
+        edit_line([&](std::string& l) {
+          auto b = l.find_first_not_of(' '), c = l.find(':');
+          if (b != std::string::npos && c != std::string::npos && c > b)
+            l = l.substr(0, b) + kTokens[pick(kTokens.size())] + l.substr(c);
+        });
         break;
-      }
-      case 7: {  // change an indent
-        auto ls = lines_of(t);
-        if (ls.empty()) break;
-        auto& l = ls[pick(ls.size())];
-        if (rng() % 2) l.insert(0, std::string(1 + pick(4), ' '));
-        else l.erase(0, std::min(l.find_first_not_of(' '), size_t(1 + pick(4))));
-        t = join(ls);
+      case 7:  // change an indent
+        edit_line([&](std::string& l) {
+          if (rng() % 2) l.insert(0, std::string(1 + pick(4), ' '));
+          else l.erase(0, std::min(l.find_first_not_of(' '), size_t(1 + pick(4))));
+        });
         break;
-      }
       default: {  // repeat, drop or swap lines
         auto ls = lines_of(t);
         if (ls.size() < 2) break;
