@@ -1,4 +1,5 @@
-# An interrupted run resumed from its checkpoint ends exactly as an uninterrupted one
+# An interrupted run resumed from its checkpoint ends exactly as an uninterrupted one, with
+# the same state hash and the same run totals
 # (SETS: optional "key=value|key=value" overrides for every run; MPIRUN, the '|'-separated
 # launcher with its rank flag, and NP: every run on NP ranks, one thread each).
 # FLUID (an immersed deck): the fluid's hash must agree too, a second stop one step after
@@ -14,6 +15,11 @@ if(MPIRUN)
   list(APPEND sets --kokkos-threads=1)
 endif()
 set(hashes state_hash)
+# The run totals (Simulation::for_each_total) travel in the checkpoint: a total the
+# checkpoint forgets restarts from 0 and the resumed summary differs.
+list(APPEND hashes nscd.total_iterations nscd.mean_iterations nscd.max_iterations_seen nscd.max_penetration
+     nscd.max_contacts nscd.splits nscd.unconverged_steps nscd.cycles nscd.projected_contacts
+     nscd.worst_unconverged_error nscd.max_overlap removal.grains removal.mass removal.energy)
 if(FLUID)
   list(APPEND hashes fluid.state_hash)
 endif()

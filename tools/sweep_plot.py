@@ -49,16 +49,7 @@ COLOURS = {0: "tab:red", 1: "tab:blue"}
 MARKERS = {0: "o", 1: "s"}
 LABELS = {0: "dry", 1: "immersed"}
 
-plt.rcParams.update({
-    "figure.dpi": DPI,
-    "savefig.dpi": DPI,
-    "font.size": 10,
-    "axes.grid": True,
-    "grid.alpha": 0.3,
-    "axes.spines.top": False,
-    "axes.spines.right": False,
-    "legend.frameon": False,
-})
+talus_read.plot_style(plt, DPI)
 
 RANDOM_WORDS = {"", "nan", "random", "none", "rand", "r", "null"}
 

@@ -41,16 +41,7 @@ STAGE_NAMES = {0: "deposit", 1: "settle (no rotation)", 2: "settle", 3: "collaps
 STAGE_COLOURS = {0: "#e8eef7", 1: "#eef5e8", 2: "#f7f1e3", 3: "#ffffff"}
 MAX_EXACT_DISKS = 20000  # above this, disks are drawn with scatter
 
-plt.rcParams.update({
-    "figure.dpi": DPI,
-    "savefig.dpi": DPI,
-    "font.size": 10,
-    "axes.grid": True,
-    "grid.alpha": 0.3,
-    "axes.spines.top": False,
-    "axes.spines.right": False,
-    "legend.frameon": False,
-})
+talus_read.plot_style(plt, DPI)
 
 
 # --------------------------------------------------------------------------- input

@@ -1,5 +1,6 @@
 """Readers of talus output shared by the plot, sweep, perf and test scripts: summary.json,
-series.csv and the CSV tables (sweep.csv, perf results). Scripts elsewhere in the tree add
+series.csv and the CSV tables (sweep.csv, perf results), and the figures' common style.
+Scripts elsewhere in the tree add
 this folder to sys.path relative to themselves; `cmake --install` puts it next to
 talus_plot.py in share/talus."""
 import csv
@@ -73,3 +74,17 @@ def read_series(path):
             rows.append(vals[: len(names)])
     data = np.array(rows, dtype=float).reshape(-1, len(names))
     return {n: data[:, i] for i, n in enumerate(names)}
+
+
+def plot_style(plt, dpi):
+    """The figures' common look (talus_plot.py, sweep_plot.py)."""
+    plt.rcParams.update({
+        "figure.dpi": dpi,
+        "savefig.dpi": dpi,
+        "font.size": 10,
+        "axes.grid": True,
+        "grid.alpha": 0.3,
+        "axes.spines.top": False,
+        "axes.spines.right": False,
+        "legend.frameon": False,
+    })

@@ -9,19 +9,26 @@
 namespace talus {
 
 // offsets(i) = count(0) + ... + count(i - 1) for i in [0, n] (offsets holds n + 1);
-// returns the total. count(i) runs on the device, possibly more than once per i.
-template <class Count>
-inline int exclusive_scan(const char* label, int n, const int_v& offsets, const Count& count) {
+// returns the total. count(i) runs on the device, possibly more than once per i; fill(i,
+// offsets(i)) once per i in the final pass (a stream compaction writes item i there).
+template <class Count, class Fill>
+inline int exclusive_scan(const char* label, int n, const int_v& offsets, const Count& count, const Fill& fill) {
   int total = 0;
   Kokkos::parallel_scan(
-      label, range_t(0, n),
+      label, range_t(0, n + 1),  // i = n writes the total (also when n = 0)
       KOKKOS_LAMBDA(int i, int& acc, bool final) {
         if (final) offsets(i) = acc;
+        if (i == n) return;
+        if (final) fill(i, acc);
         acc += count(i);
-        if (final && i == n - 1) offsets(n) = acc;
       },
       total);
   return total;
+}
+
+template <class Count>
+inline int exclusive_scan(const char* label, int n, const int_v& offsets, const Count& count) {
+  return exclusive_scan(label, n, offsets, count, KOKKOS_LAMBDA(int, int){});
 }
 
 // Compressed rows: items of row r are item(begin(r)) ... item(begin(r) + count(r) - 1).

@@ -181,30 +181,19 @@ struct Colouring {
     auto st = inc.start, li = inc.list;
     auto col = c.colour;
     auto movable = KOKKOS_LAMBDA(int body) { return body >= 0 && !(flags(body) & kFixed); };
-    Kokkos::parallel_for("Colouring::degree", range_t(0, c.n), KOKKOS_LAMBDA(int k) {
+    auto degree = KOKKOS_LAMBDA(int k) {
       int deg = 0;
-      if (col(k) >= 0) {
-        as(k + 1) = 0;
-        return;
-      }
+      if (col(k) >= 0) return 0;
       for (int side = 0; side < 2; ++side) {
         int bd = cb(k, side);
         if (movable(bd)) deg += st(bd + 1) - st(bd) - 1;
       }
-      as(k + 1) = deg;
-    });
-    int total = 0;
-    const int n = c.n;
-    Kokkos::parallel_scan(
-        "Colouring::offsets", range_t(0, n + 1),
-        KOKKOS_LAMBDA(int k, int& acc, bool final) {
-          if (k > 0) acc += as(k);
-          if (final) as(k) = acc;
-        },
-        total);
+      return deg;
+    };
+    const int total = exclusive_scan("Colouring::offsets", c.n, as, degree);
     if (int(adj.extent(0)) < total) adj = int_v("Colouring::adj", total + total / 2 + 16);
     auto ad = adj;
-    Kokkos::parallel_for("Colouring::fill", range_t(0, n), KOKKOS_LAMBDA(int k) {
+    Kokkos::parallel_for("Colouring::fill", range_t(0, c.n), KOKKOS_LAMBDA(int k) {
       if (col(k) >= 0) return;
       int w = as(k);
       for (int side = 0; side < 2; ++side) {

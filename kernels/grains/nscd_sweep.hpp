@@ -5,6 +5,7 @@
 // The active set (optional) marks bodies that a contact moved by more than a
 // threshold; a contact is swept only while one of its bodies moved in the previous
 // iteration. Within a colour a body has at most one contact, so marks never race.
+#include "kernels/common/scan.hpp"
 #include "kernels/grains/nscd_local.hpp"
 
 namespace talus {
@@ -76,23 +77,15 @@ struct SweepPack {
     auto pb = body;
     auto st = stamp, li = list, ps = pos;
     const int since = it - 1;
-    int total = 0;
-    Kokkos::parallel_scan(
-        "SweepPack::compact", range_t(0, n + 1),
-        KOKKOS_LAMBDA(int e, int& acc, bool final) {
-          if (e == n) {
-            if (final) ps(n) = acc;
-            return;
-          }
-          const int a = pb(e, 0);
-          const bool on = st(pb(e, 1)) >= since || (a >= 0 && st(a) >= since);
-          if (final) {
-            ps(e) = acc;
-            if (on) li(acc) = e;
-          }
-          acc += on ? 1 : 0;
-        },
-        total);
+    auto on = KOKKOS_LAMBDA(int e) {
+      const int a = pb(e, 0);
+      return st(pb(e, 1)) >= since || (a >= 0 && st(a) >= since);
+    };
+    const int total = exclusive_scan(
+        "SweepPack::compact", n, ps, KOKKOS_LAMBDA(int e) { return on(e) ? 1 : 0; },
+        KOKKOS_LAMBDA(int e, int at) {
+          if (on(e)) li(at) = e;
+        });
     auto off = colour_off;
     Kokkos::parallel_for("SweepPack::colour_offsets", range_t(0, ncolours + 1),
                          KOKKOS_LAMBDA(int c) { off(c) = ps(colour_lo(c)); });

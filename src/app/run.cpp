@@ -93,17 +93,10 @@ void summarise_engine(Simulation& sim) {
   s.set("steps", double(sim.step));
   s.set("grains", double(sim.engine.bodies.n));
   s.set("disks", double(sim.engine.disks.n));
-  s.set("nscd.total_iterations", double(sim.total_iterations));
+  sim.for_each_total([&](const char*, const char* key, auto& v, bool) {
+    if (key) s.set(key, double(v));
+  });
   s.set("nscd.mean_iterations", sim.total_steps_solved ? double(sim.total_iterations) / sim.total_steps_solved : 0.0);
-  s.set("nscd.max_iterations_seen", double(sim.max_iterations_seen));
-  s.set("nscd.max_penetration", sim.max_penetration);
-  s.set("nscd.max_contacts", double(sim.max_contacts));
-  s.set("nscd.splits", double(sim.total_splits));
-  s.set("nscd.unconverged_steps", double(sim.unconverged_steps));
-  s.set("nscd.cycles", double(sim.cycles));
-  s.set("nscd.projected_contacts", double(sim.projected));
-  s.set("nscd.worst_unconverged_error", sim.worst_error);
-  s.set("nscd.max_overlap", sim.max_overlap);
   const auto& tm = sim.engine.timers;
   s.set("nscd.detect_seconds", tm.detect);
   s.set("nscd.detections", double(tm.detections));
@@ -118,9 +111,6 @@ void summarise_engine(Simulation& sim) {
   s.set("final.mass", e.mass);
   summarise_overlap(sim);
   summarise_energy(sim);
-  s.set("removal.grains", double(sim.removed));
-  s.set("removal.mass", sim.removed_mass);
-  s.set("removal.energy", sim.removed_energy);
   s.set("state_hash", state_hash(sim.engine));
 }
 

@@ -408,12 +408,25 @@ std::vector<std::string> Schema::children(const std::string& parent) const {
   return out;
 }
 
+namespace {
+// Built on first use: the registrars run during static initialisation, in any order.
+std::vector<std::pair<int, SchemaPart>>& schema_parts() {
+  static std::vector<std::pair<int, SchemaPart>> parts;
+  return parts;
+}
+}  // namespace
+
+bool register_schema(int order, SchemaPart part) {
+  schema_parts().emplace_back(order, part);
+  return true;
+}
+
 const Schema& schema() {
   static Schema s = [] {
+    auto parts = schema_parts();
+    std::stable_sort(parts.begin(), parts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     Schema t;
-    register_run_schema(t);
-    register_grain_schema(t);
-    register_fluid_schema(t);
+    for (const auto& p : parts) p.second(t);
     return t;
   }();
   return s;

@@ -49,11 +49,12 @@ class Schema {
   std::vector<KeySpec> keys_;
 };
 
-// The one schema of talus; modules add their keys in register functions.
+// The one schema of talus. Each module adds its keys with a registrar in one of its units
+// (the loader knows no module); `order` fixes where its sections come in `talus defaults`
+// (run 0, grains 1, fluid 2). Returns true, for the registrar's initialiser.
 const Schema& schema();
-void register_run_schema(Schema& s);
-void register_grain_schema(Schema& s);
-void register_fluid_schema(Schema& s);
+using SchemaPart = void (*)(Schema&);
+bool register_schema(int order, SchemaPart part);
 
 // A bad deck: the message names the deck file, the key path and what was expected.
 struct DeckError : std::runtime_error {

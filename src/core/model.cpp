@@ -1,6 +1,8 @@
 // What a run models (see model.hpp).
 #include "core/model.hpp"
 
+#include <map>
+
 namespace talus {
 
 Built& built() {
@@ -37,15 +39,24 @@ bool differs(const Teuchos::ParameterList& given, const Teuchos::ParameterList& 
   return false;
 }
 
+// Built on first use: the registrars run during static initialisation, in any order.
+std::map<std::string, std::vector<std::string>>& unread() {
+  static std::map<std::string, std::vector<std::string>> m;
+  return m;
+}
+
 }  // namespace
+
+bool register_unread_sections(const std::string& kind, std::vector<std::string> sections) {
+  unread()[kind] = std::move(sections);
+  return true;
+}
 
 std::vector<std::string> unused_sections(const Deck& deck) {
   const std::string kind = deck.text("scene/kind");
-  // What each scene reads besides run/ and scene/kind (docs/scenes.md).
-  std::vector<std::string> unused;
-  if (kind == "column") unused = {"scene/bodies", "scene/walls"};
-  if (kind == "bodies") unused = {"column", "fluid"};
-  if (kind == "fluid") unused = {"physics", "nscd", "column", "scene/bodies", "scene/walls"};
+  const auto it = unread().find(kind);
+  if (it == unread().end()) return {};
+  const std::vector<std::string>& unused = it->second;
   // Sections always filled with defaults count only when the deck changed a value (a
   // resolved deck.yaml holds every section); optional ones and named items when present.
   const Deck defaults = load_deck_text("talus:\n  run:\n    title: ''\n", "(defaults)");

@@ -18,6 +18,10 @@ Built& built();  // this process's counts
 // "built: ..." in the log and model.* in summary.json.
 void report_built(Output& out);
 
+// The sections a scene kind does not read (besides run/ and scene/kind), registered by the
+// scene's own unit. Returns true, for the registrar's initialiser.
+bool register_unread_sections(const std::string& kind, std::vector<std::string> sections);
+
 // The sections the deck gives (with some value other than its default) that its scene
 // does not read: each named in one warning line.
 std::vector<std::string> unused_sections(const Deck& deck);

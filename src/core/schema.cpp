@@ -4,7 +4,9 @@
 
 namespace talus {
 
-void register_run_schema(Schema& s) {
+namespace {
+
+void run_schema(Schema& s) {
   s.section("run", "run control and outputs");
   s.text("run/title", "", "free text copied into summary.json");
   std::vector<std::string> names;
@@ -39,7 +41,7 @@ void register_run_schema(Schema& s) {
         0.0, 1e9);
 }
 
-void register_grain_schema(Schema& s) {
+void grain_schema(Schema& s) {
   s.section("physics", "gravity and materials");
   s.array("physics/gravity", "[0.0, -9.81]", "gravity vector (m/s^2)", 2);
   s.num("physics/density", 1840.0, "grain density (kg/m^3)", 1e-6, 1e6);
@@ -177,5 +179,10 @@ void register_grain_schema(Schema& s) {
   s.integer("column/profile_bins", 64, "bins of the deposit profile h(x)", 4, 100000);
   s.integer("column/fabric_bins", 36, "bins of the orientation histogram P(theta) on [-90, 90]", 4, 3600);
 }
+
+}  // namespace
+
+[[maybe_unused]] const bool run_registered = register_schema(0, run_schema);
+[[maybe_unused]] const bool grains_registered = register_schema(1, grain_schema);
 
 }  // namespace talus

@@ -7,7 +7,9 @@
 
 namespace talus {
 
-void register_fluid_schema(Schema& s) {
+namespace {
+
+void fluid_schema(Schema& s) {
   const double inf = std::numeric_limits<double>::infinity();
   s.section("fluid", "volume-averaged Navier-Stokes fluid (absent: dry run, no fluid objects)",
             true);
@@ -112,6 +114,10 @@ void register_fluid_schema(Schema& s) {
   s.num("fluid/porosity/amplitude", 0.0, "amplitude of the porosity modulation", 0.0, 1.0);
   s.num("fluid/porosity/wavelength", 1.0, "wavelength l of the modulation (m)", 0.0, inf);
 }
+
+}  // namespace
+
+[[maybe_unused]] const bool fluid_registered = register_schema(2, fluid_schema);
 
 namespace fluid {
 

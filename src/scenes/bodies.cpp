@@ -2,12 +2,14 @@
 #include <cmath>
 
 #include "app/run.hpp"
+#include "core/model.hpp"
 #include "sim/simulation.hpp"
 
 namespace talus {
 
 namespace {
 constexpr double kDeg = M_PI / 180.0;
+[[maybe_unused]] const bool unread = register_unread_sections("bodies", {"column", "fluid"});
 }
 
 int run_bodies(Simulation& sim, bool restart) {

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/model.hpp"
 #include "fluid/fluid_output.hpp"
 #include "kernels/fluid/p1.hpp"
 
@@ -152,6 +153,10 @@ RestErrors rest_errors(const FluidSolver& s) {
 }
 
 namespace {
+
+// A fluid-only case reads the fluid section alone.
+[[maybe_unused]] const bool unread =
+    register_unread_sections("fluid", {"physics", "nscd", "column", "scene/bodies", "scene/walls"});
 
 void log_line(Output* out, int rank, const std::string& line) {
   if (out)

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 #include "core/deck.hpp"
 #include "io/h5.hpp"
@@ -25,24 +26,13 @@ struct CheckpointIO {
     f.attr("warm_dt", e.warm.dt);
     f.attr("r_min", e.r_min);
     f.write("xdmf", s.xdmf_.data(), {s.xdmf_.size()});  // a dataset: it outgrows an attribute's 64 KiB
-    f.attr("total_iterations", double(s.total_iterations));
-    f.attr("total_steps_solved", double(s.total_steps_solved));
-    f.attr("max_penetration", s.max_penetration);
-    f.attr("max_contacts", double(s.max_contacts));
-    f.attr("max_iterations_seen", double(s.max_iterations_seen));
-    f.attr("total_splits", double(s.total_splits));
-    f.attr("unconverged_steps", double(s.unconverged_steps));
-    f.attr("cycles", double(s.cycles));
-    f.attr("projected", double(s.projected));
-    f.attr("worst_error", s.worst_error);
-    f.attr("max_overlap", s.max_overlap);
+    s.for_each_total([&](const char* name, const char*, auto& v, bool) { f.attr(name, double(v)); });
     // The overlap's place and the energy balance (older checkpoints have none).
     const auto& at = s.overlap_at;
     for (auto [name, v] : {std::pair<const char*, double>{"overlap_since", s.overlap_since}, {"overlap_depth", at.depth}, {"overlap_time", at.time},
                            {"overlap_x", at.x}, {"overlap_y", at.y}, {"overlap_step", double(at.step)},
                            {"overlap_a", double(at.a)}, {"overlap_b", double(at.b)}, {"has_e0", double(s.has_e0)},
-                           {"e0", s.e0}, {"ep0", s.ep0}, {"m0", s.m0}, {"ed_min", s.ed_min}, {"ed_min_time", s.ed_min_time}, {"removed", double(s.removed)},
-                           {"removed_mass", s.removed_mass}, {"removed_energy", s.removed_energy}})
+                           {"e0", s.e0}, {"ep0", s.ep0}, {"m0", s.m0}, {"ed_min", s.ed_min}, {"ed_min_time", s.ed_min_time}})
       f.attr(name, v);
     f.write("stage_marks", s.stage_marks.data(), {s.stage_marks.size()});
     h5::write_state(f, e.bodies, e.disks, e.segments);
@@ -70,17 +60,9 @@ struct CheckpointIO {
     s.snapshot_index_ = int(f.attr_num("snapshot_index"));
     s.next_snapshot_ = f.attr_num("next_snapshot");
     s.next_checkpoint_ = f.attr_num("next_checkpoint");
-    s.total_iterations = long(f.attr_num("total_iterations"));
-    s.total_steps_solved = long(f.attr_num("total_steps_solved"));
-    s.max_penetration = f.attr_num("max_penetration");
-    s.max_contacts = int(f.attr_num("max_contacts"));
-    s.max_iterations_seen = int(f.attr_num("max_iterations_seen"));
-    s.total_splits = long(f.attr_num("total_splits"));
-    s.unconverged_steps = long(f.attr_num("unconverged_steps"));
-    s.cycles = f.has_attr("cycles") ? long(f.attr_num("cycles")) : 0;  // older checkpoints have none
-    s.projected = f.has_attr("projected") ? long(f.attr_num("projected")) : 0;
-    s.worst_error = f.attr_num("worst_error");
-    s.max_overlap = f.attr_num("max_overlap");
+    s.for_each_total([&](const char* name, const char*, auto& v, bool optional) {
+      if (!optional || f.has_attr(name)) v = static_cast<std::decay_t<decltype(v)>>(f.attr_num(name));
+    });
     auto opt = [&](const char* name, double def) { return f.has_attr(name) ? f.attr_num(name) : def; };
     auto& at = s.overlap_at;
     s.overlap_since = opt("overlap_since", s.max_overlap);
@@ -97,9 +79,6 @@ struct CheckpointIO {
     s.m0 = opt("m0", 0);
     s.ed_min = opt("ed_min", 0);
     s.ed_min_time = opt("ed_min_time", 0);
-    s.removed = long(opt("removed", 0));
-    s.removed_mass = opt("removed_mass", 0);
-    s.removed_energy = opt("removed_energy", 0);
     e.r_min = f.attr_num("r_min");
     auto marks = f.dims("stage_marks");
     s.stage_marks.assign(marks[0], 0.0);

@@ -100,6 +100,25 @@ class Simulation {
   double ed_min_time = 0;
   long removed = 0;                      // grains removed from the domain, their mass
   double removed_mass = 0, removed_energy = 0;  // and their E_p + E_k when removed
+  // The run totals listed once, for the checkpoint and summary.json: f(checkpoint attribute,
+  // summary key or nullptr, member, whether checkpoints older than it lack it).
+  template <class F>
+  void for_each_total(F&& f) {
+    f("total_iterations", "nscd.total_iterations", total_iterations, false);
+    f("total_steps_solved", nullptr, total_steps_solved, false);
+    f("max_penetration", "nscd.max_penetration", max_penetration, false);
+    f("max_contacts", "nscd.max_contacts", max_contacts, false);
+    f("max_iterations_seen", "nscd.max_iterations_seen", max_iterations_seen, false);
+    f("total_splits", "nscd.splits", total_splits, false);
+    f("unconverged_steps", "nscd.unconverged_steps", unconverged_steps, false);
+    f("cycles", "nscd.cycles", cycles, true);
+    f("projected", "nscd.projected_contacts", projected, true);
+    f("worst_error", "nscd.worst_unconverged_error", worst_error, false);
+    f("max_overlap", "nscd.max_overlap", max_overlap, false);
+    f("removed", "removal.grains", removed, true);
+    f("removed_mass", "removal.mass", removed_mass, true);
+    f("removed_energy", "removal.energy", removed_energy, true);
+  }
   double stepping_seconds = 0; // wall time inside advance() in this invocation
   long steps_run = 0;          // steps of this invocation
   StepStats last;

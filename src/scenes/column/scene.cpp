@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "app/run.hpp"
+#include "core/model.hpp"
 #include "scenes/column/column.hpp"
 
 namespace talus {
@@ -35,6 +36,7 @@ void check_immersed_column(const Deck& deck) {
                                "] m and 1.2 H0 = " + std::to_string(1.2 * H0) + " m of height");
 }
 [[maybe_unused]] const bool registered = register_deck_check("column", check_immersed_column);
+[[maybe_unused]] const bool unread = register_unread_sections("column", {"scene/bodies", "scene/walls"});
 
 // Where the run starts: a checkpoint (--restart), the cached sample (column/reuse_sample)
 // ready for the release, or a fresh deposit. True when a checkpoint was resumed.
