@@ -9,9 +9,45 @@
 #include "core/deck.hpp"
 #include "io/h5.hpp"
 #include "io/state_h5.hpp"
+#include "sim/engine_state.hpp"
 #include "sim/simulation.hpp"
 
 namespace talus {
+
+void save_engine_state(h5::File& f, const Engine& e) {
+  f.attr("warm_n", double(e.warm.n));
+  f.attr("warm_dt", e.warm.dt);
+  f.attr("r_min", e.r_min);
+  h5::write_state(f, e.bodies, e.disks, e.segments);
+  f.write_view("warm_key", e.warm.key, e.warm.n);
+  f.write_view("warm_impulse", e.warm.impulse, e.warm.n);
+  const auto& col = e.colouring();
+  f.attr("colour_n", double(col.prev_n_));
+  f.attr("colour_fresh", double(col.fresh_colours_));
+  f.write_view("colour_key", col.prev_key_, col.prev_n_);
+  f.write_view("colour", col.prev_colour_, col.prev_n_);
+}
+
+void load_engine_state(h5::File& f, Engine& e) {
+  e.r_min = f.attr_num("r_min");
+  h5::read_state(f, e.bodies, e.disks, e.segments);
+  e.warm.n = int(f.attr_num("warm_n"));
+  e.warm.dt = f.attr_num("warm_dt");
+  e.warm.key = f.read_view<key_v>("warm_key", "Engine::old_key");
+  e.warm.impulse = f.read_view<vec2_v>("warm_impulse", "Engine::old_impulse");
+  auto& col = e.colouring();
+  col.prev_n_ = 0;  // checkpoints written before incremental colours: colour afresh
+  if (f.exists("colour_key")) {
+    col.prev_n_ = int(f.attr_num("colour_n"));
+    col.fresh_colours_ = int(f.attr_num("colour_fresh"));
+    col.prev_key_ = f.read_view<key_v>("colour_key", "Colouring::prev_key");
+    col.prev_colour_ = f.read_view<int_v>("colour", "Colouring::prev_colour");
+  }
+  e.contacts = Contacts();
+  refresh_disks(e.bodies, e.disks);
+}
+
+bool has_engine_state(const h5::File& f) { return f.exists("warm_key"); }
 
 struct CheckpointIO {
   static void save(Simulation& s, h5::File& f) {
@@ -22,9 +58,6 @@ struct CheckpointIO {
     f.attr("snapshot_index", double(s.snapshot_index_));
     f.attr("next_snapshot", s.next_snapshot_);
     f.attr("next_checkpoint", s.next_checkpoint_);
-    f.attr("warm_n", double(e.warm.n));
-    f.attr("warm_dt", e.warm.dt);
-    f.attr("r_min", e.r_min);
     f.write("xdmf", s.xdmf_.data(), {s.xdmf_.size()});  // a dataset: it outgrows an attribute's 64 KiB
     s.for_each_total([&](const char* name, const char*, auto& v, bool) { f.attr(name, double(v)); });
     // The overlap's place and the energy balance (older checkpoints have none).
@@ -35,14 +68,7 @@ struct CheckpointIO {
                            {"e0", s.e0}, {"ep0", s.ep0}, {"m0", s.m0}, {"ed_min", s.ed_min}, {"ed_min_time", s.ed_min_time}})
       f.attr(name, v);
     f.write("stage_marks", s.stage_marks.data(), {s.stage_marks.size()});
-    h5::write_state(f, e.bodies, e.disks, e.segments);
-    f.write_view("warm_key", e.warm.key, e.warm.n);
-    f.write_view("warm_impulse", e.warm.impulse, e.warm.n);
-    const auto& col = e.colouring();
-    f.attr("colour_n", double(col.prev_n_));
-    f.attr("colour_fresh", double(col.fresh_colours_));
-    f.write_view("colour_key", col.prev_key_, col.prev_n_);
-    f.write_view("colour", col.prev_colour_, col.prev_n_);
+    save_engine_state(f, e);
     const auto& ser = s.out.series();
     std::vector<double> rows;
     for (size_t i = 0; i < ser.rows(); ++i) rows.insert(rows.end(), ser.row_at(i).begin(), ser.row_at(i).end());
@@ -79,7 +105,6 @@ struct CheckpointIO {
     s.m0 = opt("m0", 0);
     s.ed_min = opt("ed_min", 0);
     s.ed_min_time = opt("ed_min_time", 0);
-    e.r_min = f.attr_num("r_min");
     auto marks = f.dims("stage_marks");
     s.stage_marks.assign(marks[0], 0.0);
     if (marks[0]) f.read("stage_marks", s.stage_marks.data());
@@ -95,21 +120,7 @@ struct CheckpointIO {
       H5Aclose(a);
       s.xdmf_ = buf.c_str();
     }
-    h5::read_state(f, e.bodies, e.disks, e.segments);
-    e.warm.n = int(f.attr_num("warm_n"));
-    e.warm.dt = f.attr_num("warm_dt");
-    e.warm.key = f.read_view<key_v>("warm_key", "Engine::old_key");
-    e.warm.impulse = f.read_view<vec2_v>("warm_impulse", "Engine::old_impulse");
-    auto& col = e.colouring();
-    col.prev_n_ = 0;  // checkpoints written before incremental colours: colour afresh
-    if (f.exists("colour_key")) {
-      col.prev_n_ = int(f.attr_num("colour_n"));
-      col.fresh_colours_ = int(f.attr_num("colour_fresh"));
-      col.prev_key_ = f.read_view<key_v>("colour_key", "Colouring::prev_key");
-      col.prev_colour_ = f.read_view<int_v>("colour", "Colouring::prev_colour");
-    }
-    e.contacts = Contacts();
-    refresh_disks(e.bodies, e.disks);
+    load_engine_state(f, e);
     load_series(s, f);
   }
 

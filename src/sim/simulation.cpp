@@ -281,7 +281,7 @@ Simulation::Result Simulation::advance(double t_end, const std::function<bool()>
   } stepping{stepping_seconds};
   while (time < t_end - 0.5 * dt) {
     stepper_->step(*this);
-    if (step % every == 0) {
+    if ((step - row_phase) % every == 0) {
       write_series_row();
       if (done && done()) return Result::Condition;
     }

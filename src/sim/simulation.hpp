@@ -65,6 +65,7 @@ class Simulation {
   int stage = 0;  // index of the current stage (for restart)
   std::string stage_name = "run";
   std::vector<double> stage_marks;  // scalars stages keep across a restart
+  long row_phase = 0;  // series rows (and end conditions) at steps row_phase + k run/series_every
 
   // Run totals for summary.json.
   long total_iterations = 0;

@@ -33,3 +33,9 @@ add_test(NAME scene_sample_cache_key
          COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DDECK=${XD}/column.yaml
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/scene_sample_cache_key -P ${CMAKE_CURRENT_SOURCE_DIR}/sample_cache.cmake)
 set_tests_properties(scene_sample_cache_key PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV};OMP_NUM_THREADS=1")
+
+# A run that makes its sample ends as one that reuses it (the same released column).
+add_test(NAME scene_sample_reuse
+         COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DDECK=${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_column.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/scene_sample_reuse -P ${CMAKE_CURRENT_SOURCE_DIR}/sample_reuse.cmake)
+set_tests_properties(scene_sample_reuse PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV}")

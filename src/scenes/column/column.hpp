@@ -53,6 +53,9 @@ std::vector<BodySpec> replace_by_grains(const Deck& deck, const Column& col, con
 std::string sample_key(const Deck& deck);
 void save_sample(const std::string& path, const Engine& e);
 std::vector<BodySpec> load_sample(const std::string& path, double density);
+// The settled state (velocities, warm start, colours) into e, built from the sample's
+// bodies: false for a sample made before it was saved (positions only: released from rest).
+bool load_sample_state(const std::string& path, Engine& e);
 
 // --- measures.cpp
 
@@ -110,7 +113,8 @@ enum StageMark {
   kPorosity = 3,      // and porosity
   kWindowStart = 4,   // start of the current settling window (column/settle_window)
   kWindowHeight = 5,  // the mean height then
-  kStageMarks = 6
+  kReleaseStep = 6,   // the release's step: the collapse's series rows count from it
+  kStageMarks = 7
 };
 
 // What the stages of one column run share.

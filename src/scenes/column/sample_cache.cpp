@@ -5,6 +5,7 @@
 
 #include "io/h5.hpp"
 #include "scenes/column/column.hpp"
+#include "sim/engine_state.hpp"
 
 namespace talus {
 
@@ -58,7 +59,15 @@ void save_sample(const std::string& path, const Engine& e) {
     f.write_view("q", e.bodies.q, e.bodies.n);
     f.write_view("disk_begin", e.bodies.disk_begin, e.bodies.n + 1);
     f.write_view("radius", e.disks.radius, e.disks.n);
+    save_engine_state(f, e);  // the settled state itself, for load_sample_state
   });
+}
+
+bool load_sample_state(const std::string& path, Engine& e) {
+  h5::File f(path, false);
+  if (!has_engine_state(f)) return false;
+  load_engine_state(f, e);
+  return true;
 }
 
 std::vector<BodySpec> load_sample(const std::string& path, double density) {

@@ -52,6 +52,7 @@ bool start_column(ColumnRun& run, bool restart) {
     auto lattice = lattice_of_disks(deck, run.col);
     sim.engine.build(lattice, box(run.col));
     resumed = sim.restore();
+    sim.stage_marks.resize(std::max<size_t>(sim.stage_marks.size(), kStageMarks), 0.0);  // older checkpoints hold fewer
     if (!resumed) out.log("no checkpoint in " + out.dir() + "; starting afresh");
   }
   if (!resumed && have_sample) {
@@ -60,6 +61,9 @@ bool start_column(ColumnRun& run, bool restart) {
     sim.engine.build(grains, box(run.col));
     sim.stage = stage_index("collapse");
     out.log("reusing sample " + run.sample_path);
+    if (!load_sample_state(run.sample_path, sim.engine))
+      out.log("the sample holds positions only (made by a talus before 2026-12-16): released from rest, so this "
+              "run differs from one that makes the sample; remove the file to make it again");
   } else if (!resumed) {
     if (deck.flag("column/reuse_sample")) out.log("making the sample (it will be cached as " + run.sample_path + ")");
     auto lattice = lattice_of_disks(deck, run.col);  // sets the wall height: before box()

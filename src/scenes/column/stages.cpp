@@ -96,6 +96,13 @@ void leave_settle_free(ColumnRun& run) {
 void release(ColumnRun& run) {
   Simulation& sim = run.sim;
   const Column& col = run.col;
+  // A run that made its sample and one that loaded it from the cache release the same state
+  // (load_sample_state); the collapse's series rows count from here and start without the
+  // last preparation step's figures, so neither the rows nor the end of the collapse depend
+  // on which of the two it was.
+  sim.last = StepStats{};
+  sim.stage_marks[kReleaseStep] = double(sim.step);
+  sim.row_phase = sim.step;
   auto s0 = host_state(sim.engine);
   auto top = profile(s0, col.L0, std::max(4, int(col.L0 / col.mean_length)));  // mean top height over L0
   double H0 = 0;
@@ -126,6 +133,7 @@ void release(ColumnRun& run) {
 // none): the fluid comes back from it, the released column from the run's sample.h5.
 void resume_collapse(ColumnRun& run) {
   Simulation& sim = run.sim;
+  sim.row_phase = long(sim.stage_marks[kReleaseStep]);  // 0 in checkpoints from before it
   if (sim.deck.has("fluid")) {
     h5::File f(sim.out.path("checkpoint.h5"), false);
     if (!ImmersedFluid::in_checkpoint(f))  // written before the fluid was checkpointed
