@@ -8,7 +8,9 @@ must have released the same sample (sample.state_hash; a row that did not is an 
 The seed spread of a measure is the standard deviation of the reference over the seeds: an
 error below it does not matter. Writes PREFIX.csv (one row per run), PREFIX_summary.csv (one
 row per variant: median cost ratio to `none`, mean |error|, mean |error| / spread) and
-PREFIX.png (mean |error| / spread against the cost ratio, one panel per measure).
+PREFIX.png (mean |error| / spread against the cost ratio, one panel per measure). The cost
+is the CPU time (RUN/cpu_seconds, written by run_accuracy.sh) when every run has it, else the
+NSCD iterations (which miss the fluid's share).
 """
 import csv
 import json
@@ -67,6 +69,8 @@ def main(out_dir, variants_txt, prefix):
                     sm = json.load(open(p))
                     if sm.get("status") == "done":
                         sm["_overlap"] = collapse_overlap(os.path.join(out_dir, entry), sm)
+                        cpu = os.path.join(out_dir, entry, "cpu_seconds")
+                        sm["_cpu"] = float(open(cpu).read()) if os.path.exists(cpu) else None
                         runs[(v, int(entry[len(v) + 2:]))] = sm
     seeds = sorted({s for (v, s) in runs if v == "reference"})
     if not seeds:
@@ -83,8 +87,9 @@ def main(out_dir, variants_txt, prefix):
         if sm.get("sample.state_hash") != ref.get("sample.state_hash"):
             print(f"accuracy_table: {v} seed {s} released another sample than the reference: left out")
             continue
-        row = {"variant": v, "seed": s, "wall_s": sm["wall_seconds"], "iterations": sm["nscd.total_iterations"],
-               "steps": sm["steps"]}
+        row = {"variant": v, "seed": s, "wall_s": sm["wall_seconds"], "cpu_s": sm["_cpu"],
+               "iterations": sm["nscd.total_iterations"], "steps": sm["steps"],
+               "fluid_linear_iterations": sm.get("fluid.linear_iterations", 0)}
         for name, key in MEASURES:
             row[name] = value(sm, name, key)
             row["err " + name] = row[name] - value(ref, name, key)
@@ -95,7 +100,9 @@ def main(out_dir, variants_txt, prefix):
         w = csv.DictWriter(f, fieldnames=cols)
         w.writeheader()
         w.writerows(rows)
+    by_cpu = all(r["cpu_s"] is not None for r in rows)
     base = {r["seed"]: r["wall_s"] for r in rows if r["variant"] == "none"}
+    base_cpu = {r["seed"]: r["cpu_s"] for r in rows if r["variant"] == "none"} if by_cpu else {}
     base_it = {r["seed"]: r["iterations"] for r in rows if r["variant"] == "none"}
     summary = []
     for v in names:
@@ -108,7 +115,10 @@ def main(out_dir, variants_txt, prefix):
                 if any(r["seed"] in base for r in rs) else float("nan"),
                 "iterations_vs_none": statistics.median(r["iterations"] / base_it[r["seed"]] for r in rs
                                                         if r["seed"] in base_it) if base_it else float("nan"),
+                "cpu_vs_none": statistics.median(r["cpu_s"] / base_cpu[r["seed"]] for r in rs if r["seed"] in base_cpu)
+                if any(r["seed"] in base_cpu for r in rs) else float("nan"),
                 "iterations_median": statistics.median(r["iterations"] for r in rs)}
+        srow["cost"] = srow["cpu_vs_none"] if by_cpu else srow["iterations_vs_none"]
         for name, _ in MEASURES:
             errs = [abs(r["err " + name]) for r in rs]
             srow["value " + name] = statistics.mean(r[name] for r in rs)
@@ -119,18 +129,19 @@ def main(out_dir, variants_txt, prefix):
         w = csv.DictWriter(f, fieldnames=list(summary[0].keys()))
         w.writeheader()
         w.writerows(summary)
-    print(f"{'variant':10s} {'wall':>6s} {'iter':>6s} " + " ".join(f"{n:>11s}" for n, _ in MEASURES))
+    print(f"cost: {'CPU seconds' if by_cpu else 'NSCD iterations'} relative to none")
+    print(f"{'variant':10s} {'wall':>6s} {'cost':>6s} " + " ".join(f"{n:>11s}" for n, _ in MEASURES))
     print(f"{'spread':10s} {'':>6s} {'':>6s} " + " ".join(f"{spread[n]:11.3g}" for n, _ in MEASURES))
     for s in summary:
-        print(f"{s['variant']:10s} {s['cost_vs_none']:6.2f} {s['iterations_vs_none']:6.2f} " +
+        print(f"{s['variant']:10s} {s['cost_vs_none']:6.2f} {s['cost']:6.2f} " +
               " ".join(f"{s['|err| ' + n]:11.3g}" for n, _ in MEASURES))
     print("mean value:")
     for s in summary:
         print(f"{s['variant']:10s} {'':>6s} {'':>6s} " + " ".join(f"{s['value ' + n]:11.3g}" for n, _ in MEASURES))
-    plot(summary, prefix + ".png")
+    plot(summary, prefix + ".png", "CPU time / none" if by_cpu else "NSCD iterations / none")
 
 
-def plot(summary, path):
+def plot(summary, path, xlabel):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -138,7 +149,7 @@ def plot(summary, path):
     for ax, (name, _) in zip(axes.flat, MEASURES):
         # The overlap has an absolute target (1 % of d), not a seed spread.
         absolute = name == "overlap/d"
-        pts = [(s["iterations_vs_none"], s[("value " if absolute else "|err|/spread ") + name], s["variant"])
+        pts = [(s["cost"], s[("value " if absolute else "|err|/spread ") + name], s["variant"])
                for s in summary if s["variant"] != "reference"]
         for x, y, v in pts:
             ax.plot(x, y, "o", color="C0")
@@ -153,7 +164,7 @@ def plot(summary, path):
         ax.axhline(0.01 if absolute else 1.0, color="grey", ls="--", lw=0.8)
         ax.set_xscale("log")
         ax.set_title(name + (" in the collapse (dashed: 1 %)" if absolute else ""), fontsize=9)
-        ax.set_xlabel("NSCD iterations / none", fontsize=8)
+        ax.set_xlabel(xlabel, fontsize=8)
         ax.set_ylabel("largest overlap / d" if absolute else "|error| / seed spread", fontsize=8)
     axes.flat[-1].axis("off")
     fig.suptitle("speed against accuracy: error against the reference of the same sample (dashed: seed spread)")
