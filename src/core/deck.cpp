@@ -5,6 +5,7 @@
 
 #include <Teuchos_YamlParameterListHelpers.hpp>
 #include <algorithm>
+#include <climits>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -322,17 +323,34 @@ class Validator {
     auto parts = split(path);
     if (parts.empty()) throw DeckError("--set '" + ov + "': empty key");
     const KeySpec* spec = s_.find(path);
+    Teuchos::ParameterList* pl = &root;
+    for (size_t i = 0; i + 1 < parts.size(); ++i) pl = &pl->sublist(parts[i]);
     if (!spec) {
+      // Inside a sublist passed as is (fluid/belos, fluid/ifpack2) any key may be set: its
+      // package's validator judges it when the deck is checked.
+      for (size_t n = parts.size() - 1; n > 0; --n) {
+        const KeySpec* up = s_.find(join(parts, n));
+        if (up && up->type == KeyType::Free) return set_free(*pl, parts.back(), value);
+      }
       Validator v(s_, file_ + " (--set)");
       v.fail(path, "unknown key" + suggest(join(parts, parts.size() - 1), parts.back()));
     }
-    Teuchos::ParameterList* pl = &root;
-    for (size_t i = 0; i + 1 < parts.size(); ++i) pl = &pl->sublist(parts[i]);
     Validator v(s_, file_ + " (--set)");
     v.set_from_text(*pl, parts.back(), path, *spec, value);
   }
 
  private:
+  // As YAML would type the text: a bool, an integer, a number, else a string.
+  static void set_free(Teuchos::ParameterList& pl, const std::string& key, const std::string& text) {
+    if (text == "true" || text == "false") return void(pl.set(key, text == "true"));
+    char* end = nullptr;
+    const long i = std::strtol(text.c_str(), &end, 10);
+    if (!text.empty() && *end == '\0' && i >= INT_MIN && i <= INT_MAX) return void(pl.set(key, int(i)));
+    const double d = std::strtod(text.c_str(), &end);
+    if (!text.empty() && *end == '\0') return void(pl.set(key, d));
+    pl.set(key, text);
+  }
+
   const Schema& s_;
   std::string file_;
 };

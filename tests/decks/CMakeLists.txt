@@ -204,6 +204,16 @@ deck_cli_test(deck_fluid_mesh_file_missing DECK ${_fluid} EXPECT_RC 2
 deck_cli_test(deck_run_bad_belos_writes_nothing DECK ${TALUS_DECKS_DIR}/bad/belos_unknown_key.yaml EXPECT_RC 2
               REGEX "key 'fluid/belos/Maximum Iteration': not a parameter of Belos GMRES" ABSENT @OUT@/run
               ARGS run @DECK@ --out @OUT@/run)
+# --set reaches into the sublists passed to Belos and Ifpack2 (keys with spaces included), and
+# their validators judge what it sets.
+deck_cli_test(deck_set_belos_key DECK ${_fluid} EXPECT_RC 0
+              ARGS check @DECK@ --set fluid/solver=belos "--set" "fluid/belos/Convergence Tolerance=1e-3"
+                   "--set" "fluid/belos/Maximum Iterations=50")
+deck_cli_test(deck_set_belos_key_judged DECK ${_fluid} EXPECT_RC 2
+              REGEX "key 'fluid/belos/Maximum Iteration': not a parameter of Belos GMRES"
+              ARGS check @DECK@ --set fluid/solver=belos "--set" "fluid/belos/Maximum Iteration=50")
+deck_cli_test(deck_set_belos_key_typed DECK ${_fluid} EXPECT_RC 2 REGEX "fluid/belos/Convergence Tolerance"
+              ARGS check @DECK@ --set fluid/solver=belos "--set" "fluid/belos/Convergence Tolerance=tight")
 # An output folder under /proc cannot be made: exit 1 with the reason.
 deck_cli_test(deck_run_out_under_proc DECK ${TALUS_DECKS_DIR}/good/tiny_run.yaml EXPECT_RC 1
               REGEX "talus: error: .*cannot create directories.*/proc/talus_no_such_run" ARGS run @DECK@ --out /proc/talus_no_such_run)
