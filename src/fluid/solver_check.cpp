@@ -9,6 +9,7 @@
 #include <Ifpack2_Parameters.hpp>
 #include <Ifpack2_Relaxation.hpp>
 #include <Teuchos_DefaultMpiComm.hpp>
+#include <regex>
 #include <sstream>
 
 #include "core/deck.hpp"
@@ -22,10 +23,13 @@ namespace talus::fluid {
 namespace {
 
 // The reason in a Teuchos exception: its first line that is not the throw site or test.
+// The site is "<file>:<line>:", an absolute path or a relative one ("./packages/...", as in
+// Debian's Trilinos packages).
 std::string reason(const std::string& what) {
+  static const std::regex site(".*:[0-9]+:");
   std::istringstream in(what);
   for (std::string l; std::getline(in, l);)
-    if (!l.empty() && l[0] != '/' && l.rfind("Throw", 0) != 0) return l;
+    if (!l.empty() && !std::regex_match(l, site) && l.rfind("Throw", 0) != 0) return l;
   return what;
 }
 
