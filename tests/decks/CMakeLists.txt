@@ -212,7 +212,8 @@ deck_cli_test(deck_set_belos_key DECK ${_fluid} EXPECT_RC 0
 deck_cli_test(deck_set_belos_key_judged DECK ${_fluid} EXPECT_RC 2
               REGEX "key 'fluid/belos/Maximum Iteration': not a parameter of Belos GMRES"
               ARGS check @DECK@ --set fluid/solver=belos "--set" "fluid/belos/Maximum Iteration=50")
-deck_cli_test(deck_set_belos_key_typed DECK ${_fluid} EXPECT_RC 2 REGEX "fluid/belos/Convergence Tolerance"
+deck_cli_test(deck_set_belos_key_typed DECK ${_fluid} EXPECT_RC 2
+              REGEX "key .fluid/belos/Convergence Tolerance.: expected a double [(]Belos GMRES[)], got a string"
               ARGS check @DECK@ --set fluid/solver=belos "--set" "fluid/belos/Convergence Tolerance=tight")
 # An output folder under /proc cannot be made: exit 1 with the reason.
 deck_cli_test(deck_run_out_under_proc DECK ${TALUS_DECKS_DIR}/good/tiny_run.yaml EXPECT_RC 1
