@@ -79,6 +79,7 @@ struct Nscd {
   int inline_max_ = 0;  // colours up to this size are swept inline (host threads only)
   real_v proj_g_, proj_P_;  // projection: predicted gaps and position impulses, sweep order
   vec3_v dq_;               // projection: shift of each body
+  int projection_sweeps_ = 0;  // sweeps of the last projection
   int topology_n_ = -1, topology_bodies_ = -1;
   bool colours_valid_ = false;
 
@@ -87,11 +88,15 @@ struct Nscd {
   // than allow back to it by shifting the bodies (kernels/grains/projection.hpp). Returns the
   // number of contacts that were deeper.
   int project(const Bodies& b, const Contacts& c, double dt, double allow, int sweeps);
+  // The same at the present positions with no solve before it (its colours, Delassus
+  // blocks and sweep order made here): a released sample's own overlaps.
+  int relieve(const Bodies& b, Contacts& c, double allow, int sweeps);
 
  private:
   template <class F>
   void for_colours(const std::vector<int>& lo, bool reverse, const char* label, const F& f) const;
   void prepare(const Bodies& b, const Contacts& c);
+  void colour(const Bodies& b, const Contacts& c, bool incremental);
   void gather(const Bodies& b, const Contacts& c);
   void sweep(const Bodies& b, int it, bool full, bool mark, double omega, double threshold);
   void jacobi_iteration(const Bodies& b, const Contacts& c, double dt);
@@ -249,19 +254,7 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
   gather(b, c);  // warm-started impulses act on the free velocities
   if (c.n == 0) return st;
   const bool gs = opt.solver == "gauss_seidel";
-  if (gs && !colours_valid_) {
-    colours_valid_ = true;
-    // Persisting contacts keep their colours while the colour count stays within a
-    // quarter of a fresh colouring's (more colours: more launches, smaller colours).
-    colouring.run(b, c, inc, opt.incremental_colours && keep_colours);
-    if (opt.incremental_colours && keep_colours && 4 * colouring.ncolours > 5 * colouring.fresh_colours_ + 8)
-      colouring.run(b, c, inc, false);
-    // Only the ncolours + 1 offsets cross to the host, into a vector kept across steps.
-    colour_lo_.resize(colouring.ncolours + 1);
-    Kokkos::View<int*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>> lo(colour_lo_.data(),
-                                                                                       colour_lo_.size());
-    Kokkos::deep_copy(lo, Kokkos::subview(colouring.colour_start, Kokkos::make_pair(0, colouring.ncolours + 1)));
-  }
+  if (gs && !colours_valid_) colour(b, c, opt.incremental_colours && keep_colours);
   if (gs) {
     st.colours = colouring.ncolours;
     packed.reserve(c.n, b.n, colouring.ncolours);
@@ -359,6 +352,34 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
   return st;
 }
 
+inline void Nscd::colour(const Bodies& b, const Contacts& c, bool incremental) {
+  colours_valid_ = true;
+  // Persisting contacts keep their colours while the colour count stays within a
+  // quarter of a fresh colouring's (more colours: more launches, smaller colours).
+  colouring.run(b, c, inc, incremental);
+  if (incremental && 4 * colouring.ncolours > 5 * colouring.fresh_colours_ + 8) colouring.run(b, c, inc, false);
+  // Only the ncolours + 1 offsets cross to the host, into a vector kept across steps.
+  colour_lo_.resize(colouring.ncolours + 1);
+  Kokkos::View<int*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>> lo(colour_lo_.data(),
+                                                                                     colour_lo_.size());
+  Kokkos::deep_copy(lo, Kokkos::subview(colouring.colour_start, Kokkos::make_pair(0, colouring.ncolours + 1)));
+}
+
+inline int Nscd::relieve(const Bodies& b, Contacts& c, double allow, int sweeps) {
+  if (c.n == 0 || opt.solver != "gauss_seidel") return 0;
+  if (kHostExec) inline_max_ = exec_t().concurrency() == 1 ? c.n : kInlineColour;
+  inc.build(b.n, c);
+  colour(b, c, false);
+  prepare(b, c);
+  packed.reserve(c.n, b.n, colouring.ncolours);
+  packed.pack(c, colouring.order, 1.0);  // the step's terms are not used here
+  const int deeper = project(b, c, 0.0, allow, sweeps);
+  // The next solve builds its own incidence and colours for its contacts.
+  topology_n_ = -1;
+  colours_valid_ = false;
+  return deeper;
+}
+
 inline int Nscd::project(const Bodies& b, const Contacts& c, double dt, double allow, int sweeps) {
   if (c.n == 0 || opt.solver != "gauss_seidel") return 0;
   if (int(proj_g_.extent(0)) < c.n) {
@@ -373,6 +394,7 @@ inline int Nscd::project(const Bodies& b, const Contacts& c, double dt, double a
     predict(e, w);
     n += w > allow;
   }, deeper);
+  projection_sweeps_ = 0;
   if (deeper == 0) return 0;
   Kokkos::deep_copy(dq_, 0.0);
   ProjectContact pc{packed.body, packed.data, proj_g_, proj_P_, dq_, b.inv_mass, b.inv_inertia, allow};
@@ -380,6 +402,7 @@ inline int Nscd::project(const Bodies& b, const Contacts& c, double dt, double a
   // by more than a tenth of it (checked every 4 sweeps) or the cap: a contact deep in a
   // pile moves every grain above it, which takes tens of sweeps (tests/grains).
   for (int s = 1; s <= sweeps; ++s) {
+    projection_sweeps_ = s;
     for_colours(colour_lo_, s % 2 == 0, "Nscd::project_colour", pc);
     if (s % 4 != 0) continue;
     double excess = 0;

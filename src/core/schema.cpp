@@ -98,9 +98,9 @@ void grain_schema(Schema& s) {
         "smallest diameter are pushed back to it by shifting the grains (velocities untouched, so no kinetic "
         "energy is injected; summary: nscd.projected_contacts); 0 for off, as in the paper",
         0.0, 0.5);
-  s.integer("nscd/projection_sweeps", 100,
+  s.integer("nscd/projection_sweeps", 1000,
             "most Gauss-Seidel sweeps of one overlap projection (it stops once no contact is deeper than the "
-            "allowance by a tenth of it)",
+            "allowance by a tenth of it; a tall pile settling under gravity needs hundreds)",
             1, 100000);
   s.num("nscd/substep_fraction", 0.125,
         "sub-step when the fastest grain would move more than this fraction of the smallest radius",

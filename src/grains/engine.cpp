@@ -164,6 +164,35 @@ double Engine::measured_overlap() const {
   return m;
 }
 
+// The contacts within the alert distance at the present positions.
+void Engine::detect() {
+  if (settings.skin > 0) {
+    const int before = neighbours_.rebuilds;
+    neighbours_.run(bodies, disks, segments, materials, settings.alert * r_min, settings.skin * r_min, contacts);
+    timers.detections += neighbours_.rebuilds - before;
+  } else {
+    detector_.run(bodies, disks, segments, materials, settings.alert * r_min, contacts);
+    ++timers.detections;
+  }
+}
+
+Engine::Relief Engine::relieve_overlaps(int max_sweeps) {
+  Relief r;
+  if (!(settings.overlap_projection > 0)) return r;
+  detect();
+  r.before = r.after = measured_overlap();
+  const double allow = settings.overlap_projection * 2 * r_min;
+  // The projection's own stopping test: nothing deeper than the allowance by a tenth of it.
+  if (r.before <= 1.1 * allow) return r;
+  nscd_.opt.solver = settings.solver;
+  r.contacts = nscd_.relieve(bodies, contacts, allow, max_sweeps);
+  r.sweeps = nscd_.projection_sweeps_;
+  refresh_disks(bodies, disks);
+  detect();
+  r.after = measured_overlap();
+  return r;
+}
+
 // One sub-step: detect, warm start, solve, integrate. A solve that reaches the cap is
 // redone as two sub-steps of dt/2 with tol/2 (up to max_splits levels), as the
 // reference codes do; past the last level it is accepted and counted.
@@ -185,14 +214,7 @@ void Engine::substep(double dt, int level, StepStats& st) {
   o.fused = settings.fused_sweep;
   o.incremental_colours = settings.incremental_colours;
   Kokkos::Timer clock;
-  if (settings.skin > 0) {
-    const int before = neighbours_.rebuilds;
-    neighbours_.run(bodies, disks, segments, materials, settings.alert * r_min, settings.skin * r_min, contacts);
-    timers.detections += neighbours_.rebuilds - before;
-  } else {
-    detector_.run(bodies, disks, segments, materials, settings.alert * r_min, contacts);
-    ++timers.detections;
-  }
+  detect();
   st.max_overlap = std::max(st.max_overlap, measured_overlap());
   // The same contact keys as the last solve (sorted rows): the incidence lists and the
   // colours depend on nothing else, so the solver keeps them.

@@ -47,7 +47,7 @@ struct EngineSettings {
   double alert = 0.5;            // fraction of the smallest radius
   double skin = 0.5;             // neighbour-list skin, same unit (0: full detection each sub-step)
   double overlap_projection = 0;  // fraction of the smallest diameter (0: off), kernels/grains/projection.hpp
-  int projection_sweeps = 100;
+  int projection_sweeps = 1000;
   double substep_fraction = 0.125;
   int max_substeps = 64;
   double mu_grain = 0.9, mu_wall = 0.3;
@@ -73,6 +73,15 @@ class Engine {
   void set_rotation_frozen(bool frozen);  // all movable bodies
   void set_segment_active(int k, bool active);
   void set_friction(double mu_grain, double mu_wall);  // grain-grain, grain-wall
+  // With the overlap projection on: contacts deeper than its allowance at the present
+  // positions pushed back to it before any step (a column released from a sample made
+  // without it). Returns the contacts that were deeper; before/after: the largest overlap
+  // measured from the positions.
+  struct Relief {
+    int contacts = 0, sweeps = 0;
+    double before = 0, after = 0;
+  };
+  Relief relieve_overlaps(int max_sweeps);
   // Rebuilds the engine from the bodies with gone[k] == 0, their state kept (grains that
   // left the domain); walls keep their active flags; the warm start starts over.
   void remove_bodies(const std::vector<char>& gone);
@@ -105,6 +114,7 @@ class Engine {
 
  private:
   void substep(double dt, int level, StepStats& st);
+  void detect();
   double measured_overlap() const;
   int warm_start(double dt);
   Detector detector_;

@@ -39,3 +39,23 @@ add_test(NAME scene_sample_reuse
          COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DDECK=${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_column.yaml
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/scene_sample_reuse -P ${CMAKE_CURRENT_SOURCE_DIR}/sample_reuse.cmake)
 set_tests_properties(scene_sample_reuse PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV}")
+
+# A sample made without the overlap projection and released with it: the column starts
+# within the allowance (0.002 of the smallest diameter, 4.1e-6 m; 5.4e-6 leaves the stop
+# test's tenth and the linearised gaps) and lifting the pile is not counted as energy
+# injected (the reference is taken after it). Without the relief the collapse starts at the
+# sample's 8.0e-6 m.
+talus_scene_model(scene_release_relieves_overlap ${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_column.yaml
+                  SETS nscd/overlap_projection=0.002 column/max_time=0.1
+                  CHECKS release.overlap_before:6e-6:1 release.overlap_after:0:5.4e-6 overlap.max:0:5.4e-6
+                         energy.Ed_min_over_Ep0:-1e-6:1)
+
+# One fluid step per 5 grain steps (fluid/dt 1 ms, nscd/dt 2e-4 s) on the 406-grain immersed
+# column: with the grains' drag refreshed at every grain step (fluid/grain_drag: refreshed,
+# the default) it collapses and stops, every fluid step converged; holding the exchange's
+# forces for the five steps blows up at t = 2.35 s (grain 322 at 116 m/s). The runout: the
+# column collapses (one fluid step per grain step: 0.77) and less than dry (1.10).
+talus_scene_model(scene_immersed_fluid_step_five ${CMAKE_SOURCE_DIR}/tests/decks_ok/wide_immersed.yaml
+                  SETS fluid/dt=1e-3
+                  CHECKS fluid.unconverged_steps:0:0 collapse.runout:0.4:1.05 overlap.max_over_d:0:0.02
+                         energy.Ed_min_over_Ep0:-1e-3:1)

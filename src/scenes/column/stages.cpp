@@ -93,6 +93,10 @@ void leave_settle_free(ColumnRun& run) {
 // collapse's settings back, the gate (and with column/open_end the far wall) removed, the
 // fluid coupled, the energy reference taken; the released column is the reference of
 // "moving" grains.
+// Sweeps allowed to the overlap projection of the released column: a compressed pile
+// of H/d layers needs of the order of (H/d)^2 (a position change travels a layer a sweep).
+constexpr int kReliefSweeps = 100000;
+
 void release(ColumnRun& run) {
   Simulation& sim = run.sim;
   const Column& col = run.col;
@@ -118,6 +122,20 @@ void release(ColumnRun& run) {
   sim.engine.set_friction(sim.engine.settings.mu_grain, sim.engine.settings.mu_wall);
   sim.engine.set_segment_active(kGate, false);
   if (sim.deck.flag("column/open_end")) sim.engine.set_segment_active(kFloorEnd, false);
+  // The sample is made without the overlap projection (its key does not hold it): with it
+  // on, the collapse starts within its allowance, and the energy reference below is taken
+  // after the shift, so lifting a compressed pile is not counted as energy injected.
+  const auto relief = sim.engine.relieve_overlaps(kReliefSweeps);
+  if (sim.engine.settings.overlap_projection > 0) {
+    sim.out.summary().set("release.overlap_before", relief.before);
+    sim.out.summary().set("release.overlap_after", relief.after);
+    sim.out.summary().set("release.relieved_contacts", relief.contacts);
+    sim.out.summary().set("release.relief_sweeps", relief.sweeps);
+  }
+  if (relief.contacts > 0)
+    sim.out.log("release: the overlap projection pushed " + std::to_string(relief.contacts) +
+                " contacts back to its allowance in " + std::to_string(relief.sweeps) + " sweeps (largest overlap " +
+                std::to_string(relief.before / col.d) + " d -> " + std::to_string(relief.after / col.d) + " d)");
   sim.stage_marks[kRelease] = sim.time;
   sim.stage_marks[kStageStart] = sim.time;
   if (sim.deck.has("fluid")) couple_fluid(run, sim.step);
