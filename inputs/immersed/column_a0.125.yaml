@@ -1,4 +1,5 @@
-# Immersed column at the paper's scale (L0 = 0.29 m), H0/L0 = 0.125; cells of about 4.7 grain lengths.
+# Immersed column at the paper's scale (L0 = 0.29 m), H0/L0 = 0.125; a graded tank:
+# cells of 0.032 m (about 4.7 grain lengths, as the paper) near the column, 0.1 m far from it.
 # The sample is made dry (identical to the dry deck's with the same seed) and released
 # into water at rest; the tank spans the floor and 5 H0.
 talus:
@@ -22,6 +23,12 @@ talus:
       type: rectangle
       size: [0.979, 0.1812]
       h: 0.032
+      # Fine along the floor to L0 (1 + 2a), past the dry runouts at this scale (1.85 L0 at
+      # a = 1, 4.13 L0 at a = 2, docs/sweep.md; immersed ones run out less), and up to 1.2 H0;
+      # the size grows to h_far over one column width beyond that.
+      h_far: 0.1
+      fine_box: [0, 0, 0.3625, 0.0435]
+      grow_length: 0.29
     bc:
       bottom:
         type: noslip

@@ -114,6 +114,25 @@ inline void drag_to_nodes(const CouplingMesh& m, const DiskLocation& loc, const 
       });
 }
 
+// Between two exchanges: the drag of each disk at its velocity now, with the fluid and the
+// drag coefficient of the exchange held, f_i = f_ex,i + k_i (u_ex,i - u_i) (f_ex: the drag and
+// pressure force of the exchange, u_ex the disk-centre velocity then). Holding the whole
+// force instead is explicit in the grain velocity over the fluid step, which diverges once
+// it exceeds the drag's relaxation time (docs/coupling.md "Fluid step").
+inline void refresh_drag(const Bodies& b, const Disks& d, const vec2_v& f_ex, const DiskDrag& dd) {
+  auto q = b.q, bv = b.v;
+  auto body = d.body;
+  auto x = d.x, out = d.force;
+  Kokkos::parallel_for(
+      "Coupling::refresh_drag", range_t(0, d.n), KOKKOS_LAMBDA(int i) {
+        const int k = body(i);
+        const double rx = x(i, 0) - q(k, 0), ry = x(i, 1) - q(k, 1);
+        const double ux = bv(k, 0) - bv(k, 2) * ry, uy = bv(k, 1) + bv(k, 2) * rx;
+        out(i, 0) = f_ex(i, 0) + dd.k(i) * (dd.u(i, 0) - ux);
+        out(i, 1) = f_ex(i, 1) + dd.k(i) * (dd.u(i, 1) - uy);
+      });
+}
+
 // out = a + b (per disk: the total fluid force handed to the grain engine).
 inline void add_forces(const vec2_v& a, const vec2_v& b, const vec2_v& out) {
   Kokkos::parallel_for(

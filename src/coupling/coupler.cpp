@@ -81,6 +81,8 @@ CouplingStats Coupler::update(const std::vector<double>& solution, const Bodies&
   disk_forces(mesh_, b, d, location, fluid_, FluidProps{params.rho, params.eta}, drag,
               pressure_force, phi_disk, disk_drag);
   add_forces(drag, pressure_force, d.force);
+  if (int(exchange_force.extent(0)) != d.n) exchange_force = vec2_v("Coupling::exchange_force", d.n);
+  Kokkos::deep_copy(exchange_force, d.force);
   // Total form: the grains' +V_d grad p goes back to the fluid; phase form: already in it.
   const double c1 = params.implicit_drag ? 0.0 : 1.0;
   const double c2 = params.pressure_form == fluid::PressureForm::Total ? 1.0 : 0.0;
@@ -88,6 +90,12 @@ CouplingStats Coupler::update(const std::vector<double>& solution, const Bodies&
   if (params.implicit_drag) drag_to_nodes(mesh_, location, disk_drag, drag_K, drag_U);
   Kokkos::fence();
   return st;
+}
+
+bool Coupler::refresh(const Bodies& b, const Disks& d) {
+  if (int(exchange_force.extent(0)) != d.n || int(disk_drag.k.extent(0)) != d.n) return false;
+  refresh_drag(b, d, exchange_force, disk_drag);
+  return true;
 }
 
 CouplingStats Coupler::exchange(fluid::FluidSolver& solver, const Bodies& b, const Disks& d) {

@@ -43,6 +43,10 @@ class Coupler {
   // The same with a FluidSolver: gathers its solution, then hands it the porosity and
   // the reaction on its owned nodes (for its next step).
   CouplingStats exchange(fluid::FluidSolver& solver, const Bodies& b, const Disks& d);
+  // Between two exchanges: d.force from the exchange's fluid and drag coefficients at the
+  // disks' velocities now (kernels/coupling/forces.hpp refresh_drag). False (d.force left
+  // as it is) when the disks changed since the exchange (grains removed) or none was held.
+  bool refresh(const Bodies& b, const Disks& d);
 
   // Owned slices of the nodal fields, for FluidSolver::set_porosity / set_momentum_source.
   std::vector<double> porosity_owned(long long begin, long long count) const;
@@ -58,6 +62,7 @@ class Coupler {
   vec2_v drag_U;
   DiskDrag disk_drag;
   vec2_v drag, pressure_force;  // per disk (N/m)
+  vec2_v exchange_force;        // drag + pressure force of the last exchange, per disk
   real_v phi_disk;              // porosity interpolated at each disk
   DiskLocation location;
 

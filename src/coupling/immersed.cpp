@@ -41,6 +41,7 @@ ImmersedFluid::ImmersedFluid(const Deck& deck, Output& out, double floor_end, do
   node_area_.assign(area.data(), area.data() + area.extent(0));  // for E_kf at every series row
   every_ = std::max(1, int(std::lround(cfg.dt / deck.num("nscd/dt"))));
   fluid_dt_ = every_ * deck.num("nscd/dt");
+  refresh_drag_ = deck.text("fluid/grain_drag") == "refreshed";
   writer_ = std::make_unique<fluid::SnapshotWriter>(out);
   out.log("immersed: fluid rho_f = " + std::to_string(rho_f) + " kg/m^3, eta = " + std::to_string(cfg.viscosity) +
           " Pa s, " + std::to_string(solver_->mesh().num_nodes()) + " nodes, one fluid step of " +
@@ -56,6 +57,10 @@ void ImmersedFluid::exchange(Engine& e) {
     max_clamped_ = cs.clamped;
   }
   max_outside_ = std::max(max_outside_, long(cs.outside));
+}
+
+void ImmersedFluid::refresh(Engine& e) {
+  if (refresh_drag_ && every_ > 1) coupler_->refresh(e.bodies, e.disks);
 }
 
 void ImmersedFluid::advance() {
@@ -115,6 +120,12 @@ void ImmersedFluid::save(h5::File* f) {
   f->write("fluid/porosity", st.porosity.data(), {nn});
   f->write("fluid/porosity_old", st.porosity_old.data(), {nn});
   if (!st.projection.empty()) f->write("fluid/projection", st.projection.data(), {nn, 3});
+  // What the grain steps between two exchanges refresh the drag from (Coupler::refresh).
+  if (coupler_->exchange_force.extent(0) > 0) {
+    f->write_view("fluid/held_force", coupler_->exchange_force, coupler_->exchange_force.extent(0));
+    f->write_view("fluid/held_k", coupler_->disk_drag.k, coupler_->disk_drag.k.extent(0));
+    f->write_view("fluid/held_u", coupler_->disk_drag.u, coupler_->disk_drag.u.extent(0));
+  }
   f->write("fluid/snapshot_times", times.data(), {times.size()});
 }
 
@@ -136,6 +147,11 @@ void ImmersedFluid::restore(const h5::File& f) {
   st.porosity_old = read_all(f, "fluid/porosity_old");
   if (f.exists("fluid/projection")) st.projection = read_all(f, "fluid/projection");
   solver_->restore_state(st);
+  if (f.exists("fluid/held_force")) {  // older checkpoints: the forces are held until the next exchange
+    coupler_->exchange_force = f.read_view<vec2_v>("fluid/held_force", "Coupling::exchange_force");
+    coupler_->disk_drag.k = f.read_view<real_v>("fluid/held_k", "Coupling::disk_k");
+    coupler_->disk_drag.u = f.read_view<vec2_v>("fluid/held_u", "Coupling::disk_u");
+  }
   release_step_ = long(f.attr_num("fluid.release_step"));
   for (auto [name, v] : counters()) *v = long(f.attr_num(name));
   writer_->resume(read_all(f, "fluid/snapshot_times"));
@@ -145,6 +161,7 @@ void ImmersedFluid::snapshot(double time) { writer_->write(*solver_, time); }
 
 void ImmersedFluid::summarise(Summary& s) {
   s.set("fluid.nodes", double(solver_->mesh().num_nodes()));
+  s.set("fluid.triangles", double(solver_->mesh().num_triangles()));
   s.set("fluid.dt", fluid_dt_);
   for (auto [name, v] : counters()) s.set(name, double(*v));
   s.set("fluid.final_ek", kinetic_energy());

@@ -33,6 +33,9 @@ class ImmersedFluid {
   void exchange(Engine& e);
   // The fluid advances by k grain steps with that porosity.
   void advance();
+  // Before a grain step with no exchange (fluid/grain_drag: refreshed): the drag at the
+  // grains' velocities now, the fluid and drag coefficients of the exchange held.
+  void refresh(Engine& e);
   // Checkpoint: the solver's state, the release step (the phase of the fluid steps) and
   // the counters of the summary. save is collective (the fields are gathered); `f` is
   // null on the ranks that do not write. restore takes each rank's owned slice.
@@ -50,6 +53,7 @@ class ImmersedFluid {
   std::unique_ptr<Coupler> coupler_;
   std::unique_ptr<fluid::SnapshotWriter> writer_;
   int every_ = 1;        // grain steps per fluid step
+  bool refresh_drag_ = true;
   double fluid_dt_ = 0;  // = every_ x grain dt
   long release_step_ = 0;
   long fluid_steps_ = 0, newton_its_ = 0, linear_its_ = 0, unconverged_ = 0;

@@ -24,6 +24,9 @@ struct MeshSpec {
   double grading = 1.0;                 // transfinite "Bump" coefficient (<1 refines at both ends)
   double refine_box[4] = {0, 0, 0, 0};  // xmin ymin xmax ymax
   double refine_h = 0.0;                // 0: no refinement box
+  double h_far = 0.0;                   // 0: no grading; else h in fine_box growing to h_far
+  double fine_box[4] = {0, 0, 0, 0};    // xmin ymin xmax ymax
+  double grow_length = 0.0;             // distance from fine_box at which the size is h_far
   double cylinder_center[2] = {0.2, 0.2};
   double cylinder_radius = 0.05;
   double cylinder_h = 0.005;  // element size on the cylinder

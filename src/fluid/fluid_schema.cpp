@@ -1,5 +1,6 @@
-// The fluid section of the deck: every key with its default, range and documentation,
-// and the translation of a validated deck into FluidConfig.
+// The fluid section of the deck: every key with its default, range and documentation, the
+// checks across the mesh size keys, and the translation of a validated deck into FluidConfig.
+#include <algorithm>
 #include <stdexcept>
 
 #include "core/deck.hpp"
@@ -71,7 +72,7 @@ void fluid_schema(Schema& s) {
          "gmsh .msh file (type file); boundary groups are its physical names");
   s.array("fluid/mesh/origin", "[0, 0]", "lower-left corner (m)", 2);
   s.array("fluid/mesh/size", "[1, 1]", "width and height (m)", 2);
-  s.num("fluid/mesh/h", 0.05, "element size (m)", 0.0, inf);
+  s.num("fluid/mesh/h", 0.05, "element size (m); with h_far, the size in fine_box", 0.0, inf);
   s.flag("fluid/mesh/structured", false, "transfinite rectangle with `cells` divisions");
   s.array("fluid/mesh/cells", "[20, 20]", "divisions along x and y (structured)", 2);
   s.text("fluid/mesh/arrangement", "AlternateLeft", "triangle arrangement (structured)",
@@ -79,7 +80,16 @@ void fluid_schema(Schema& s) {
   s.num("fluid/mesh/grading", 1.0, "gmsh Bump coefficient (<1: finer at both ends; structured)",
         0.0, inf);
   s.array("fluid/mesh/refine_box", "[0, 0, 0, 0]", "xmin ymin xmax ymax of the refinement box", 4);
-  s.num("fluid/mesh/refine_h", 0.0, "element size inside the refinement box (0: none)", 0.0, inf);
+  s.num("fluid/mesh/refine_h", 0.0,
+        "element size inside the refinement box, at most h (0: none); it grows to h over 4 h", 0.0, inf);
+  s.num("fluid/mesh/h_far", 0.0,
+        "graded rectangle: the size grows linearly from h in fine_box to h_far at grow_length from "
+        "it (0: h everywhere; unstructured rectangles)",
+        0.0, inf);
+  s.array("fluid/mesh/fine_box", "[0, 0, 0, 0]",
+          "xmin ymin xmax ymax of the region kept at h when h_far is set (a column and its runout)", 4);
+  s.num("fluid/mesh/grow_length", 0.0, "distance from fine_box at which the size reaches h_far (m)", 0.0,
+        inf);
   s.array("fluid/mesh/cylinder_center", "[0.2, 0.2]", "cylinder centre (channel_cylinder)", 2);
   s.num("fluid/mesh/cylinder_radius", 0.05, "cylinder radius (m)", 0.0, inf);
   s.num("fluid/mesh/cylinder_h", 0.005, "element size on the cylinder (m)", 0.0, inf);
@@ -107,6 +117,11 @@ void fluid_schema(Schema& s) {
 
   s.num("fluid/porosity_min", 0.2,
         "immersed columns: the coupled nodal porosity is clamped from below to this (logged)", 0.01, 1.0);
+  s.text("fluid/grain_drag", "refreshed",
+         "immersed columns, grain steps between two fluid steps: refreshed (the drag at the grains' "
+         "velocities now, the fluid and drag coefficients of the last exchange held) or held (the "
+         "exchange's forces, as before)",
+         {"refreshed", "held"});
 
   s.section("fluid/porosity",
             "initial porosity of fluid-only cases: base + amp sin(2 pi x/l) cos(2 pi y/l)");
@@ -115,9 +130,47 @@ void fluid_schema(Schema& s) {
   s.num("fluid/porosity/wavelength", 1.0, "wavelength l of the modulation (m)", 0.0, inf);
 }
 
+// A box [xmin ymin xmax ymax] that has an inside and overlaps the rectangle.
+std::string box_error(const std::vector<double>& b, const std::vector<double>& o, const std::vector<double>& s) {
+  if (!(b[0] < b[2] && b[1] < b[3])) return "needs xmin < xmax and ymin < ymax";
+  if (b[2] <= o[0] || b[0] >= o[0] + s[0] || b[3] <= o[1] || b[1] >= o[1] + s[1])
+    return "lies outside the rectangle [origin, origin + size]";
+  return "";
+}
+
+// The size fields' keys together: a refinement finer than h, a grading coarser than h, each
+// with a box in the rectangle; grading keys without h_far would be silently ignored.
+void check_mesh_sizes(const Deck& deck) {
+  if (!deck.has("fluid")) return;
+  auto bad = [&](const std::string& key, const std::string& why) {
+    throw DeckError("deck " + deck.file + ": key '" + key + "': " + why);
+  };
+  const double h = deck.num("fluid/mesh/h"), h_far = deck.num("fluid/mesh/h_far");
+  const auto origin = deck.array("fluid/mesh/origin"), size = deck.array("fluid/mesh/size");
+  const bool rectangle = deck.text("fluid/mesh/type") == "rectangle" && !deck.flag("fluid/mesh/structured");
+  if (deck.num("fluid/mesh/refine_h") > 0) {
+    if (deck.num("fluid/mesh/refine_h") > h) bad("fluid/mesh/refine_h", "must not exceed fluid/mesh/h (the size outside the box)");
+    const std::string why = box_error(deck.array("fluid/mesh/refine_box"), origin, size);
+    if (!why.empty()) bad("fluid/mesh/refine_box", why);
+  }
+  if (h_far == 0) {
+    const auto box = deck.array("fluid/mesh/fine_box");
+    if (std::any_of(box.begin(), box.end(), [](double v) { return v != 0; }))
+      bad("fluid/mesh/fine_box", "has no effect without fluid/mesh/h_far");
+    if (deck.num("fluid/mesh/grow_length") != 0) bad("fluid/mesh/grow_length", "has no effect without fluid/mesh/h_far");
+    return;
+  }
+  if (!rectangle) bad("fluid/mesh/h_far", "grades unstructured rectangles only (fluid/mesh/type rectangle)");
+  if (h_far < h) bad("fluid/mesh/h_far", "must be at least fluid/mesh/h (the finest size)");
+  const std::string why = box_error(deck.array("fluid/mesh/fine_box"), origin, size);
+  if (!why.empty()) bad("fluid/mesh/fine_box", why);
+  if (!(deck.num("fluid/mesh/grow_length") > 0)) bad("fluid/mesh/grow_length", "must be above 0 with fluid/mesh/h_far");
+}
+
 }  // namespace
 
 [[maybe_unused]] const bool fluid_registered = register_schema(2, fluid_schema);
+[[maybe_unused]] const bool mesh_checked = register_deck_check("*", check_mesh_sizes);
 
 namespace fluid {
 
@@ -192,6 +245,9 @@ FluidConfig config_from_deck(const Deck& deck) {
   m.grading = deck.num("fluid/mesh/grading");
   copy2(deck.array("fluid/mesh/refine_box"), m.refine_box, 4);
   m.refine_h = deck.num("fluid/mesh/refine_h");
+  m.h_far = deck.num("fluid/mesh/h_far");
+  copy2(deck.array("fluid/mesh/fine_box"), m.fine_box, 4);
+  m.grow_length = deck.num("fluid/mesh/grow_length");
   copy2(deck.array("fluid/mesh/cylinder_center"), m.cylinder_center);
   m.cylinder_radius = deck.num("fluid/mesh/cylinder_radius");
   m.cylinder_h = deck.num("fluid/mesh/cylinder_h");

@@ -41,6 +41,41 @@ int Mesh::owner_of_triangle(long long t) const {
 
 namespace {
 
+// gmsh Box field: v_in inside box (xmin ymin xmax ymax), growing linearly with the distance
+// from it to v_out at `thickness`.
+int box_field(const double* box, double v_in, double v_out, double thickness) {
+  namespace field = gmsh::model::mesh::field;
+  int f = field::add("Box");
+  field::setNumber(f, "VIn", v_in);
+  field::setNumber(f, "VOut", v_out);
+  field::setNumber(f, "XMin", box[0]);
+  field::setNumber(f, "YMin", box[1]);
+  field::setNumber(f, "XMax", box[2]);
+  field::setNumber(f, "YMax", box[3]);
+  field::setNumber(f, "Thickness", thickness);
+  return f;
+}
+
+// The size fields of an unstructured rectangle: refine_h in refine_box, and/or h in fine_box
+// growing to h_far; none leaves gmsh's uniform size h (from the corner points).
+void add_size_fields(const MeshSpec& s) {
+  namespace field = gmsh::model::mesh::field;
+  std::vector<double> fields;
+  // The refinement fades into the largest size, so that Min leaves the grading alone.
+  const double coarsest = std::max(s.h, s.h_far);
+  if (s.refine_h > 0.0) fields.push_back(box_field(s.refine_box, s.refine_h, coarsest, 4.0 * s.h));
+  if (s.h_far > 0.0) fields.push_back(box_field(s.fine_box, s.h, s.h_far, s.grow_length));
+  if (fields.empty()) return;
+  int f = static_cast<int>(fields[0]);
+  if (fields.size() > 1) {
+    f = field::add("Min");
+    field::setNumbers(f, "FieldsList", fields);
+  }
+  field::setAsBackgroundMesh(f);
+  gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
+}
+
 void add_rectangle(const MeshSpec& s) {
   namespace geo = gmsh::model::geo;
   const double x0 = s.origin[0], y0 = s.origin[1], lx = s.size[0], ly = s.size[1];
@@ -64,20 +99,7 @@ void add_rectangle(const MeshSpec& s) {
   for (auto& [c, name] : sides)
     gmsh::model::setPhysicalName(1, gmsh::model::addPhysicalGroup(1, {c}), name);
   gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, {surf}), "fluid");
-  if (!s.structured && s.refine_h > 0.0) {
-    namespace field = gmsh::model::mesh::field;
-    int f = field::add("Box");
-    field::setNumber(f, "VIn", s.refine_h);
-    field::setNumber(f, "VOut", s.h);
-    field::setNumber(f, "XMin", s.refine_box[0]);
-    field::setNumber(f, "YMin", s.refine_box[1]);
-    field::setNumber(f, "XMax", s.refine_box[2]);
-    field::setNumber(f, "YMax", s.refine_box[3]);
-    field::setNumber(f, "Thickness", 4.0 * s.h);  // smooth transition out of the box
-    field::setAsBackgroundMesh(f);
-    gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
-    gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
-  }
+  if (!s.structured) add_size_fields(s);
 }
 
 // Schafer & Turek (1996): channel [x0, x0+L] x [y0, y0+H] minus a disk.

@@ -51,6 +51,14 @@ double solid_area(const Coupler& c) {
   return s;
 }
 
+// A host copy that owns its memory (host() returns the View itself on host spaces).
+template <class V>
+auto snapshot(const V& v) {
+  auto h = Kokkos::create_mirror(Kokkos::HostSpace(), v);
+  Kokkos::deep_copy(h, v);
+  return h;
+}
+
 }  // namespace
 
 TEST(CouplingPorosity, LumpedAreasTileTheDomain) {
@@ -242,6 +250,60 @@ TEST(CouplingForces, ImplicitDragCarriesTheDiskCoefficients) {
     EXPECT_NEAR(nku[d], sku[d], 1e-13 * sk * 0.05) << d;
     EXPECT_NEAR(ns[d], -sp[d], 1e-13 * (std::fabs(sp[0]) + std::fabs(sp[1]))) << d;
   }
+}
+
+// Between two exchanges the drag follows the grains: the refreshed force of a disk is the
+// exchange's with k_i (u_ex - u_now) added, k_i and the fluid held. Checked against the disk
+// velocities recomputed on the host from the bodies, and against a fresh exchange at the new
+// velocities (the exact drag): the law's tangent lies between k and 2 k (f = k(|w|) w, k
+// growing at most like |w|), so refreshing with k removes at least half of what holding the
+// exchange's force gets wrong (measured: 0.32 of it is left, at |w| ~ 0.1 m/s, Re ~ 600).
+TEST(CouplingForces, RefreshedDragFollowsTheGrainVelocity) {
+  const auto mesh = grid_mesh(12, 9, 1.2, 0.9);
+  Coupler c(mesh, CouplingParams{});
+  Engine e = engine_of(scattered(200, 0.003, 0.01, 0.89));
+  const auto flow = some_flow(mesh);
+  c.update(flow, e.bodies, e.disks);
+  const auto held = snapshot(e.disks.force);  // copies: host() aliases on host spaces
+  ASSERT_TRUE(c.refresh(e.bodies, e.disks));
+  const auto same = snapshot(e.disks.force);
+  for (int i = 0; i < e.disks.n; ++i)
+    for (int d = 0; d < 2; ++d) ASSERT_EQ(same(i, d), held(i, d)) << i;  // velocities unchanged
+  const auto v0 = snapshot(e.bodies.v);
+  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.bodies.v);
+  for (int k = 0; k < e.bodies.n; ++k) {
+    v(k, 0) += 0.002 * std::sin(k);
+    v(k, 1) += -0.003 + 0.001 * std::cos(3.0 * k);
+    v(k, 2) += 0.2 * std::sin(2.0 * k);
+  }
+  Kokkos::deep_copy(e.bodies.v, v);
+  ASSERT_TRUE(c.refresh(e.bodies, e.disks));
+  const auto refreshed = snapshot(e.disks.force);
+  const auto k = snapshot(c.disk_drag.k);
+  const auto x = host(e.disks.x);
+  const auto q = host(e.bodies.q);
+  const auto body = host(e.disks.body);
+  double err_refreshed = 0, err_held = 0, scale = 0;
+  Coupler fresh(mesh, CouplingParams{});
+  fresh.update(flow, e.bodies, e.disks);
+  const auto exact = host(e.disks.force);
+  for (int i = 0; i < e.disks.n; ++i) {
+    const int b = body(i);
+    const double rx = x(i, 0) - q(b, 0), ry = x(i, 1) - q(b, 1);
+    const double du[2] = {(v(b, 0) - v(b, 2) * ry) - (v0(b, 0) - v0(b, 2) * ry),
+                          (v(b, 1) + v(b, 2) * rx) - (v0(b, 1) + v0(b, 2) * rx)};
+    for (int d = 0; d < 2; ++d) {
+      EXPECT_NEAR(refreshed(i, d), held(i, d) - k(i) * du[d], 1e-12 * (std::fabs(held(i, d)) + k(i) * 0.01)) << i;
+      err_refreshed += std::pow(refreshed(i, d) - exact(i, d), 2);
+      err_held += std::pow(held(i, d) - exact(i, d), 2);
+      scale += std::pow(exact(i, d), 2);
+    }
+  }
+  ASSERT_GT(err_held, 1e-6 * scale);  // the velocities changed the drag
+  EXPECT_LT(std::sqrt(err_refreshed), 0.5 * std::sqrt(err_held));
+  // Disks that changed (grains removed) are not refreshed from the old exchange.
+  Engine fewer = engine_of(scattered(150, 0.003, 0.01, 0.89));
+  EXPECT_FALSE(c.refresh(fewer.bodies, fewer.disks));
 }
 
 // Determinism: the printed hash of every output must not change with the thread count

@@ -15,10 +15,12 @@ namespace talus {
 namespace {
 
 // An immersed column: the tank holds the column and its floor, one fluid step per k grain steps.
+// The tank's top is at least 1.2 H0: a settled column stands up to 5 % above its target
+// height (tiny_immersed: 0.0315 m for 0.03), and grains outside the mesh feel no fluid.
 void check_immersed_column(const Deck& deck) {
   if (!deck.has("fluid")) return;
   auto bad = [&](const std::string& key, const std::string& why) {
-    throw DeckError("deck " + deck.file + ": " + key + ": " + why);
+    throw DeckError("deck " + deck.file + ": key '" + key + "': " + why);
   };
   if (deck.text("fluid/case") != "none") bad("fluid/case", "an immersed column needs case 'none'");
   if (deck.text("fluid/mesh/type") != "rectangle") bad("fluid/mesh/type", "an immersed column needs a rectangle tank");
@@ -29,11 +31,13 @@ void check_immersed_column(const Deck& deck) {
   if (deck.num("fluid/dt") < deck.num("nscd/dt") * (1 - 1e-9))
     bad("fluid/dt", "must be at least nscd/dt (one fluid step per k grain steps)");
   const double floor_end = column_floor_end(deck);
-  const double H0 = deck.num("column/aspect_ratio") * deck.num("column/width");
+  const double top = 1.2 * deck.num("column/aspect_ratio") * deck.num("column/width");
   auto o = deck.array("fluid/mesh/origin"), s = deck.array("fluid/mesh/size");
-  if (o[0] > 1e-12 || o[1] > 1e-12 || o[0] + s[0] < floor_end * (1 - 1e-9) || o[1] + s[1] < 1.2 * H0)
-    bad("fluid/mesh/size", "the tank [origin, origin + size] must cover the floor [0, " + std::to_string(floor_end) +
-                               "] m and 1.2 H0 = " + std::to_string(1.2 * H0) + " m of height");
+  if (o[0] > 1e-12 || o[1] > 1e-12) bad("fluid/mesh/origin", "the tank must start at or left of and below the left wall's foot [0, 0]");
+  if (o[0] + s[0] < floor_end * (1 - 1e-9))
+    bad("fluid/mesh/size", "the tank is too short: it must reach the floor's end, x = " + std::to_string(floor_end) + " m");
+  if (o[1] + s[1] < top * (1 - 1e-9))
+    bad("fluid/mesh/size", "the tank is too low: its top must be at least 1.2 H0 = " + std::to_string(top) + " m");
 }
 [[maybe_unused]] const bool registered = register_deck_check("column", check_immersed_column);
 [[maybe_unused]] const bool unread = register_unread_sections("column", {"scene/bodies", "scene/walls"});
