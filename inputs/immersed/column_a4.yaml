@@ -6,9 +6,13 @@ talus:
   run:
     title: 'immersed column, paper scale, H0/L0 = 4'
     snapshot_every: 0.05
+    checkpoint_every: 0.5
   nscd:
     dt: 2.0e-4
   column:
+    # The sample is made at the dry decks' step (nscd/dt 1e-4), so a dry and an immersed run
+    # of one seed start from the identical column (the sample key holds the preparation's step).
+    preparation_dt: 1.0e-4
     width: 0.29
     aspect_ratio: 4
   fluid:

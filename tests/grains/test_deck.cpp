@@ -3,6 +3,7 @@
 
 #include "core/deck.hpp"
 #include "core/presets.hpp"
+#include "scenes/column/column.hpp"
 
 namespace talus {
 namespace {
@@ -100,6 +101,18 @@ TEST(Presets, NoneIsTheDefaultsAndEveryPresetIsValid) {
     for (const auto& [key, value] : p.keys) EXPECT_DOUBLE_EQ(d.num(key), std::stod(value)) << p.name << " " << key;
   }
   expect_error("talus:\n  run:\n    accuracy: best\n", "run/accuracy");
+}
+
+// The paper-scale decks: a dry and an immersed run of one seed start from the identical
+// sample (the immersed ones take a larger collapse step and pin the preparation's).
+TEST(PaperDecks, DryAndImmersedShareTheSample) {
+  for (const char* a : {"0.125", "0.25", "0.5", "1", "2", "4", "8", "16"}) {
+    const std::string dir = std::string(TALUS_SOURCE_DIR) + "/inputs/";
+    const Deck dry = load_deck(dir + "dry/column_a" + a + ".yaml");
+    const Deck wet = load_deck(dir + "immersed/column_a" + a + ".yaml");
+    EXPECT_EQ(sample_key(dry), sample_key(wet)) << "a = " << a;
+    EXPECT_NE(sample_key(dry), sample_key(load_deck(dir + "dry/column_a" + a + ".yaml", {"run/seed=2"})));
+  }
 }
 
 }  // namespace
