@@ -65,6 +65,8 @@ talus_script_test(restart_equals_uninterrupted restart.cmake DEFS DECK=${TALUS_D
 talus_script_test(blow_up_guard blow_up.cmake DEFS FREE_FALL=${CMAKE_SOURCE_DIR}/inputs/validation/free_fall.yaml
                   OVERLAPPING_PAIR=${TALUS_DECKS_OK}/overlapping_pair.yaml LABELS unit)
 
+talus_script_test(blow_up_energy blow_up_energy.cmake DEFS DECK=${TALUS_DECKS_OK}/wide_immersed.yaml LABELS physics)
+
 talus_script_test(restart_equals_uninterrupted_options restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
                   "SETS=nscd/incremental_colours=true|nscd/active_set=true|nscd/alternate_order=true|nscd/check_every=3|nscd/max_splits=2|nscd/max_iterations=60"
                   LABELS regression)

@@ -30,6 +30,10 @@ void run_schema(Schema& s) {
   s.num("run/max_grain_speed", 100.0,
         "a grain faster than this stops the run as a blow-up, exit 1 (m/s; 0: no limit; 10x the free-fall "
         "speed of the paper's tallest column)", 0.0, 1e12);
+  s.num("run/max_energy_gain", 1.0,
+        "E_d below -this x E_p(0) at a series row (the grains and fluid gained more than this fraction of "
+        "the released column's potential energy) stops the run as a blow-up, exit 1 (0: no limit)",
+        0.0, 1e12);
   s.num("run/max_overlap", 0.5,
         "an interpenetration deeper than this fraction of the smallest disk diameter, measured from the "
         "positions, stops the run as a blow-up, exit 1 (0: no limit)", 0.0, 1e6);

@@ -65,6 +65,7 @@ EngineSettings engine_settings(const Deck& deck) {
 Simulation::Simulation(const Deck& d, Output& o)
     : deck(d), out(o), engine(engine_settings(d)), dt(d.num("nscd/dt")),
       max_grain_speed_(d.num("run/max_grain_speed")), max_overlap_(d.num("run/max_overlap")),
+      max_energy_gain_(d.num("run/max_energy_gain")),
       export_step_(d.integer("run/export_contact_step")) {
   wall_start_ = wall_last_progress_ = wall_now();
   base_columns_ = {"time",     "step",   "stage",   "ep",          "ekx",     "eky",     "ekr",
@@ -106,6 +107,7 @@ void Simulation::write_series_row() {
                         double(last.unconverged),
                         dissipated(e)};
   ed_last = r.back();
+  check_energy(ed_last);  // before the row is written: the series ends at the last sound row
   if (has_e0 && ed_last < ed_min) {
     ed_min = ed_last;
     ed_min_time = time;
@@ -202,11 +204,7 @@ void Simulation::check_state() {
   const int grain = first_at(engine.bodies.n, top, speed);
   std::ostringstream os;
   os.precision(6);
-  auto where = [&](int b) {
-    auto qb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(q, b, Kokkos::ALL));
-    auto vb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(v, b, Kokkos::ALL));
-    os << "grain " << b << " at (" << qb(0) << ", " << qb(1) << ") m, velocity (" << vb(0) << ", " << vb(1) << ") m/s";
-  };
+  auto where = [&](int b) { os << describe_grain(b); };
   if (top == inf) {
     os << "non-finite or huge position or velocity of ";
     where(grain);
@@ -227,6 +225,35 @@ void Simulation::check_state() {
   msg << "numerical blow-up at t = " << time << " s (step " << step << ", stage " << stage_name << "): " << os.str()
       << "; the last good checkpoint (if any) is " << out.path("checkpoint.h5")
       << "; try a smaller nscd/dt or a tighter nscd/tol";
+  throw BlowUp(msg.str());
+}
+
+std::string Simulation::describe_grain(int b) const {
+  auto H = Kokkos::HostSpace();
+  auto qb = Kokkos::create_mirror_view_and_copy(H, Kokkos::subview(engine.bodies.q, b, Kokkos::ALL));
+  auto vb = Kokkos::create_mirror_view_and_copy(H, Kokkos::subview(engine.bodies.v, b, Kokkos::ALL));
+  std::ostringstream os;
+  os.precision(6);
+  os << "grain " << b << " at (" << qb(0) << ", " << qb(1) << ") m, velocity (" << vb(0) << ", " << vb(1) << ") m/s";
+  return os.str();
+}
+
+// A scheme that diverges without a grain reaching run/max_grain_speed (a coupled
+// oscillation that pumps energy into the pack) shows in the energy balance first: the
+// grains and the fluid hold more than the released column's potential energy above what
+// they held at the release. Checked at the series rows, where E_d is computed anyway.
+void Simulation::check_energy(double ed) {
+  if (!has_e0 || !(max_energy_gain_ > 0) || !(ep0 > 0) || !(ed < -max_energy_gain_ * ep0)) return;
+  auto v = engine.bodies.v;
+  auto speed = KOKKOS_LAMBDA(int k) { return Kokkos::Experimental::sqrt(v(k, 0) * v(k, 0) + v(k, 1) * v(k, 1)); };
+  const int grain = first_at(engine.bodies.n, largest(engine.bodies.n, speed), speed);
+  std::ostringstream msg;
+  msg.precision(6);
+  msg << "numerical blow-up at t = " << time << " s (step " << step << ", stage " << stage_name
+      << "): energy injected, E_d = " << ed / ep0 << " E_p(0) below -run/max_energy_gain = " << -max_energy_gain_
+      << " E_p(0); fastest " << (grain < engine.bodies.n ? describe_grain(grain) : std::string("grain: none"))
+      << "; the last good checkpoint (if any) is " << out.path("checkpoint.h5")
+      << "; try a smaller nscd/dt or fluid/dt";
   throw BlowUp(msg.str());
 }
 

@@ -127,8 +127,10 @@ class Simulation {
  private:
   void progress(double t_end);
   void check_state();  // BlowUp when the last step is not sound
+  void check_energy(double ed);  // BlowUp when E_d < -run/max_energy_gain E_p(0) (series rows)
+  std::string describe_grain(int b) const;  // "grain b at (x, y) m, velocity (vx, vy) m/s"
   OverlapAt deepest_contact() const;  // of the last sub-step
-  double max_grain_speed_, max_overlap_;  // its limits (run/), read once
+  double max_grain_speed_, max_overlap_, max_energy_gain_;  // its limits (run/), read once
   long export_step_;                      // run/export_contact_step
   std::unique_ptr<Stepper> stepper_ = std::make_unique<DryStepper>();
   // The stepper's part of the checkpoint: Simulation::checkpoint() (src/io/snapshot.cpp) calls it.
