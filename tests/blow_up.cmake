@@ -3,20 +3,6 @@
 # the step, the quantity and the grain; the last good checkpoint stays and --restart from
 # it runs on. DECKS: the free-fall and overlapping-pair decks.
 include(${CMAKE_CURRENT_LIST_DIR}/summary.cmake)
-function(expect_blow_up what out regex)
-  file(REMOVE_RECURSE ${out})
-  execute_process(COMMAND ${TALUS} run ${ARGN} --out ${out} --quiet RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
-  if(NOT rc EQUAL 1)
-    message(FATAL_ERROR "${what}: expected exit 1, got ${rc}: ${o}${e}")
-  endif()
-  if(NOT "${o}${e}" MATCHES "numerical blow-up at t = [0-9.e-]+ s \\(step [0-9]+, stage [a-z_]+\\): ${regex}")
-    message(FATAL_ERROR "${what}: the message does not name the step, the quantity and the grain: ${o}${e}")
-  endif()
-  summary_value(${out} status status)
-  if(NOT status STREQUAL "blow-up")
-    message(FATAL_ERROR "${what}: summary status is ${status}")
-  endif()
-endfunction()
 
 # 1. Free fall: v = g t passes 1 m/s at t = 0.102 s; checkpoints every 0.02 s until then.
 expect_blow_up("speed" ${OUT}_speed "speed 1\\.0[0-9]* m/s above run/max_grain_speed = 1 m/s: grain 0 at \\("

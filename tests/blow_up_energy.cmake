@@ -5,23 +5,13 @@
 # its last checkpoint (written every 0.5 s) stays readable. Without the guard this run goes on
 # for more than 16 CPU minutes with the grains flying (E_k 40 E_p(0)).
 include(${CMAKE_CURRENT_LIST_DIR}/summary.cmake)
-file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${TALUS} run ${DECK} --out ${OUT} --quiet --set fluid/dt=2e-3 --set run/checkpoint_every=0.5
-                RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e TIMEOUT 300)
-if(NOT rc EQUAL 1)
-  message(FATAL_ERROR "expected exit 1 (blow-up), got ${rc}: ${o}${e}")
-endif()
-if(NOT "${o}${e}" MATCHES "numerical blow-up at t = [0-9.]+ s \\(step [0-9]+, stage collapse\\): energy injected, E_d = -[0-9.]+ E_p\\(0\\) below -run/max_energy_gain = -1 E_p\\(0\\); fastest grain [0-9]+ at \\(")
-  message(FATAL_ERROR "the message does not name the step, the quantity and the grain: ${o}${e}")
-endif()
-summary_value(${OUT} status status)
-if(NOT status STREQUAL "blow-up")
-  message(FATAL_ERROR "summary status is ${status}")
-endif()
+expect_blow_up("energy" ${OUT}
+               "energy injected, E_d = -[0-9.]+ E_p\\(0\\) below -run/max_energy_gain = -1 E_p\\(0\\); fastest grain [0-9]+ at \\("
+               ${DECK} --set fluid/dt=2e-3 --set run/checkpoint_every=0.5)
 # The checkpoint is the last good one: it resumes (and diverges again the same way).
 execute_process(COMMAND ${TALUS} run ${DECK} --out ${OUT} --quiet --restart --set fluid/dt=2e-3 --set run/checkpoint_every=0.5
                 RESULT_VARIABLE rc2 OUTPUT_VARIABLE o2 ERROR_VARIABLE e2 TIMEOUT 300)
-string(REGEX MATCH "blow-up at t = [0-9.]+ s \\(step [0-9]+" first "${o}${e}")
+string(REGEX MATCH "blow-up at t = [0-9.]+ s \\(step [0-9]+" first "${blow_up_message}")
 string(REGEX MATCH "blow-up at t = [0-9.]+ s \\(step [0-9]+" again "${o2}${e2}")
 file(READ ${OUT}/log.txt log)
 if(NOT rc2 EQUAL 1 OR NOT log MATCHES "resumed from" OR NOT first STREQUAL again)

@@ -43,3 +43,23 @@ function(parse_range spec key lo hi)
   set(${lo} ${l} PARENT_SCOPE)
   set(${hi} ${h} PARENT_SCOPE)
 endfunction()
+
+# expect_blow_up(WHAT OUT REGEX deck args...): the run stops with exit 1, a message naming the
+# time, the step and the stage then REGEX, and summary status "blow-up"; the message is left
+# in blow_up_message.
+function(expect_blow_up what out regex)
+  file(REMOVE_RECURSE ${out})
+  execute_process(COMMAND ${TALUS} run ${ARGN} --out ${out} --quiet RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e
+                  TIMEOUT 600)
+  if(NOT rc EQUAL 1)
+    message(FATAL_ERROR "${what}: expected exit 1, got ${rc}: ${o}${e}")
+  endif()
+  if(NOT "${o}${e}" MATCHES "numerical blow-up at t = [0-9.e-]+ s \\(step [0-9]+, stage [a-z_]+\\): ${regex}")
+    message(FATAL_ERROR "${what}: the message does not name the step, the quantity and the grain: ${o}${e}")
+  endif()
+  set(blow_up_message "${o}${e}" PARENT_SCOPE)
+  summary_value(${out} status status)
+  if(NOT status STREQUAL "blow-up")
+    message(FATAL_ERROR "${what}: summary status is ${status}")
+  endif()
+endfunction()
