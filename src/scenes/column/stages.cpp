@@ -89,13 +89,14 @@ void leave_settle_free(ColumnRun& run) {
   if (run.sim.deck.flag("column/reuse_sample") && run.sim.out.writer()) save_sample(run.sample_path, run.sim.engine);
 }
 
-// The release: the column measured (H0, porosity) and saved as the run's sample.h5, the
-// collapse's settings back, the gate (and with column/open_end the far wall) removed, the
-// fluid coupled, the energy reference taken; the released column is the reference of
-// "moving" grains.
 // Sweeps allowed to the overlap projection of the released column: a compressed pile
 // of H/d layers needs of the order of (H/d)^2 (a position change travels a layer a sweep).
 constexpr int kReliefSweeps = 100000;
+
+// The release: the column measured (H0, porosity) and saved as the run's sample.h5, the
+// collapse's settings back, the gate (and with column/open_end the far wall) removed, the
+// sample's overlaps relieved (with the projection on), the fluid coupled, the energy
+// reference taken; the released column is the reference of "moving" grains.
 
 void release(ColumnRun& run) {
   Simulation& sim = run.sim;
