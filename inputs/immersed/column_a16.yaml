@@ -18,7 +18,10 @@ talus:
   fluid:
     density: 1000.0
     viscosity: 1.0e-3
-    dt: 2.0e-4
+    # One fluid step per 5 grain steps, the grains' drag refreshed in between
+    # (fluid/grain_drag): 0.35x the CPU of one per grain step, runout error within the seed
+    # spread (docs/accuracy.md, docs/coupling.md "Fluid step").
+    dt: 1.0e-3
     solver: belos
     nonlinear:
       tol: 1.0e-6
