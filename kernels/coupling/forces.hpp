@@ -24,6 +24,15 @@ struct DiskDrag {
   vec2_v u;
 };
 
+// Velocity of a disk centre (x, y) of body k: the body's velocity plus omega x the lever arm.
+template <class Q, class V>
+KOKKOS_INLINE_FUNCTION void disk_centre_velocity(const Q& q, const V& v, int k, double x, double y, double& ux,
+                                                 double& uy) {
+  const double rx = x - q(k, 0), ry = y - q(k, 1);
+  ux = v(k, 0) - v(k, 2) * ry;
+  uy = v(k, 1) + v(k, 2) * rx;
+}
+
 // Per-disk drag (at the interpolated v/phi and phi) and pressure-gradient force
 // -pi r^2 grad p (grad p constant on the element). Disks outside the mesh get none.
 // phi_disk receives the interpolated porosity (diagnostics, tests); dd (if allocated)
@@ -58,10 +67,8 @@ inline void disk_forces(const CouplingMesh& m, const Bodies& b, const Disks& d,
         const double p0 = fl.p(m.tri(e, 0)), p1 = fl.p(m.tri(e, 1)), p2 = fl.p(m.tri(e, 2));
         gpx = (p1 - p0) * m.grad(e, 0) + (p2 - p0) * m.grad(e, 2);
         gpy = (p1 - p0) * m.grad(e, 1) + (p2 - p0) * m.grad(e, 3);
-        // Velocity of the disk centre: body velocity plus omega x lever arm.
-        const int k = body(i);
-        const double rx = x(i, 0) - q(k, 0), ry = x(i, 1) - q(k, 1);
-        const double ux = bv(k, 0) - bv(k, 2) * ry, uy = bv(k, 1) + bv(k, 2) * rx;
+        double ux, uy;
+        disk_centre_velocity(q, bv, body(i), x(i, 0), x(i, 1), ux, uy);
         double f[2], kd = 0;
         drag_force(props.rho, props.eta, 2 * radius(i), phi, vx / phi - ux, vy / phi - uy, f, &kd);
         if (keep) {
@@ -125,9 +132,8 @@ inline void refresh_drag(const Bodies& b, const Disks& d, const vec2_v& f_ex, co
   auto x = d.x, out = d.force;
   Kokkos::parallel_for(
       "Coupling::refresh_drag", range_t(0, d.n), KOKKOS_LAMBDA(int i) {
-        const int k = body(i);
-        const double rx = x(i, 0) - q(k, 0), ry = x(i, 1) - q(k, 1);
-        const double ux = bv(k, 0) - bv(k, 2) * ry, uy = bv(k, 1) + bv(k, 2) * rx;
+        double ux, uy;
+        disk_centre_velocity(q, bv, body(i), x(i, 0), x(i, 1), ux, uy);
         out(i, 0) = f_ex(i, 0) + dd.k(i) * (dd.u(i, 0) - ux);
         out(i, 1) = f_ex(i, 1) + dd.k(i) * (dd.u(i, 1) - uy);
       });

@@ -105,6 +105,8 @@ struct Nscd {
 };
 
 inline void Nscd::prepare(const Bodies& b, const Contacts& c) {
+  // One host thread: every colour inline (a launch of one thread still costs its fork).
+  if (kHostExec) inline_max_ = exec_t().concurrency() == 1 ? c.n : kInlineColour;
   auto cb = c.body;
   auto nrm = c.normal, aa = c.arm_a, ab = c.arm_b;
   auto W = c.delassus;
@@ -240,8 +242,6 @@ inline double Nscd::predicted_penetration(const Bodies& b, const Contacts& c, do
 inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
   NscdStats st;
   st.contacts = c.n;
-  // One host thread: every colour inline (a launch of one thread still costs its fork).
-  if (kHostExec) inline_max_ = exec_t().concurrency() == 1 ? c.n : kInlineColour;
   // Incidence and colours follow the contact keys only: rebuilt when these changed.
   const bool rebuild = !same_topology || topology_n_ != c.n || topology_bodies_ != b.n;
   if (rebuild) {
@@ -367,7 +367,6 @@ inline void Nscd::colour(const Bodies& b, const Contacts& c, bool incremental) {
 
 inline int Nscd::relieve(const Bodies& b, Contacts& c, double allow, int sweeps) {
   if (c.n == 0 || opt.solver != "gauss_seidel") return 0;
-  if (kHostExec) inline_max_ = exec_t().concurrency() == 1 ? c.n : kInlineColour;
   inc.build(b.n, c);
   colour(b, c, false);
   prepare(b, c);
