@@ -3,6 +3,7 @@
 
 #include <mpi.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -12,6 +13,10 @@
 namespace talus {
 
 namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 // The fluid module's own checks, for every deck with a fluid section (any scene kind),
 // registered from here: the deck loader knows no module.
 [[maybe_unused]] const bool registered = register_deck_check("*", [](const Deck& deck) {
@@ -51,21 +56,29 @@ ImmersedFluid::ImmersedFluid(const Deck& deck, Output& out, double floor_end, do
 }
 
 void ImmersedFluid::exchange(Engine& e) {
+  const auto t0 = std::chrono::steady_clock::now();
   auto cs = coupler_->exchange(*solver_, e.bodies, e.disks);
   if (cs.clamped > max_clamped_) {
     out_.log("immersed: porosity clamped to fluid/porosity_min at " + std::to_string(cs.clamped) + " nodes");
     max_clamped_ = cs.clamped;
   }
   max_outside_ = std::max(max_outside_, long(cs.outside));
+  exchange_seconds_ += seconds_since(t0);
 }
 
 void ImmersedFluid::refresh(Engine& e) {
-  if (refresh_drag_ && every_ > 1) coupler_->refresh(e.bodies, e.disks);
+  if (!refresh_drag_ || every_ == 1) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  coupler_->refresh(e.bodies, e.disks);
+  exchange_seconds_ += seconds_since(t0);
 }
 
 void ImmersedFluid::advance() {
+  const auto t0 = std::chrono::steady_clock::now();
   auto st = solver_->step(fluid_dt_);
+  solve_seconds_ += seconds_since(t0);
   ++fluid_steps_;
+  max_step_linear_ = std::max(max_step_linear_, long(st.linear_iterations));
   newton_its_ += st.iterations;
   linear_its_ += st.linear_iterations;
   if (!st.converged) {
@@ -100,7 +113,8 @@ std::vector<double> read_all(const h5::File& f, const std::string& name) {
 std::vector<std::pair<const char*, long*>> ImmersedFluid::counters() {
   return {{"fluid.steps", &fluid_steps_},         {"fluid.nonlinear_iterations", &newton_its_},
           {"fluid.linear_iterations", &linear_its_}, {"fluid.unconverged_steps", &unconverged_},
-          {"fluid.max_clamped_nodes", &max_clamped_}, {"fluid.max_disks_outside", &max_outside_}};
+          {"fluid.max_clamped_nodes", &max_clamped_}, {"fluid.max_disks_outside", &max_outside_},
+          {"fluid.max_step_linear_iterations", &max_step_linear_}};
 }
 
 void ImmersedFluid::save(h5::File* f) {
@@ -153,18 +167,22 @@ void ImmersedFluid::restore(const h5::File& f) {
     coupler_->disk_drag.u = f.read_view<vec2_v>("fluid/held_u", "Coupling::disk_u");
   }
   release_step_ = long(f.attr_num("fluid.release_step"));
-  for (auto [name, v] : counters()) *v = long(f.attr_num(name));
+  for (auto [name, v] : counters())  // a counter newer than the checkpoint starts from 0
+    if (f.has_attr(name)) *v = long(f.attr_num(name));
   writer_->resume(read_all(f, "fluid/snapshot_times"));
 }
 
 void ImmersedFluid::snapshot(double time) { writer_->write(*solver_, time); }
 
-void ImmersedFluid::summarise(Summary& s) {
+void ImmersedFluid::summarise(Summary& s, double collapse_seconds) {
   s.set("fluid.nodes", double(solver_->mesh().num_nodes()));
   s.set("fluid.triangles", double(solver_->mesh().num_triangles()));
   s.set("fluid.dt", fluid_dt_);
   for (auto [name, v] : counters()) s.set(name, double(*v));
   s.set("fluid.final_ek", kinetic_energy());
+  s.set("fluid.exchange_seconds", exchange_seconds_);
+  s.set("fluid.solve_seconds", solve_seconds_);
+  if (collapse_seconds > 0) s.set("fluid.wall_share", (exchange_seconds_ + solve_seconds_) / collapse_seconds);
   // FNV-1a of the velocity, pressure and porosity bits: what the restart test compares.
   unsigned long long h = 1469598103934665603ull;
   for (const auto& field : {solver_->gather_solution(), solver_->gather_porosity()}) {

@@ -44,7 +44,9 @@ class ImmersedFluid {
   static bool in_checkpoint(const h5::File& f) { return f.exists("fluid"); }
   double kinetic_energy() const;  // E_kf = 1/2 rho_f sum v_n^2 A_n / phi_n (per unit depth)
   void snapshot(double time);
-  void summarise(Summary& s);
+  // `collapse_seconds`: the collapse's stepping wall time in this invocation, of which the
+  // fluid's share is reported (the timers, like it, are not checkpointed).
+  void summarise(Summary& s, double collapse_seconds);
   double density() const { return solver_->config().density; }
 
  private:
@@ -58,6 +60,9 @@ class ImmersedFluid {
   long release_step_ = 0;
   long fluid_steps_ = 0, newton_its_ = 0, linear_its_ = 0, unconverged_ = 0;
   long max_clamped_ = 0, max_outside_ = 0;
+  long max_step_linear_ = 0;  // the most Krylov iterations of one fluid step (all its Newton iterations)
+  // Wall time of this invocation: porosity, forces and drag refresh; the fluid step.
+  double exchange_seconds_ = 0, solve_seconds_ = 0;
   // The counters above by checkpoint name.
   std::vector<std::pair<const char*, long*>> counters();
   std::vector<double> node_area_;  // lumped nodal areas, host copy

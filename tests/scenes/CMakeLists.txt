@@ -16,9 +16,12 @@ talus_scene_model(scene_dry_builds_no_fluid ${XD}/column.yaml SETS column/max_ti
 # A fluid-only case builds its mesh and solver, no grain engine and no coupler.
 talus_scene_model(scene_fluid_builds_no_grains ${CMAKE_SOURCE_DIR}/inputs/fluid_rest.yaml
                   CHECKS model.grain_engines:0:0 model.meshes:1:1 model.fluid_solvers:1:1 model.couplers:0:0)
-# An immersed column builds all four, once each.
+# An immersed column builds all four, once each. Its fluid timers are a part of the
+# collapse's stepping time, most of it on this 20-grain column in a 157-node tank (0.95
+# measured); KLU2 counts one linear iteration per Newton iteration.
 talus_scene_model(scene_immersed_builds_all ${XD}/immersed.yaml SETS column/max_time=0.01
-                  CHECKS model.grain_engines:1:1 model.meshes:1:1 model.fluid_solvers:1:1 model.couplers:1:1)
+                  CHECKS model.grain_engines:1:1 model.meshes:1:1 model.fluid_solvers:1:1 model.couplers:1:1
+                         fluid.wall_share:0.3:1 fluid.max_step_linear_iterations:1:10)
 
 # Sections the scene does not read: a warning each, from `talus check` and in a run's log.
 talus_deck_test(scene_unused_sections_warned ARGS check;${CMAKE_CURRENT_SOURCE_DIR}/bodies_with_unused.yaml EXPECT_RC 0

@@ -180,6 +180,7 @@ Runout summarise_collapse(const ColumnRun& run) {
   sm.set("collapse.t_r_over_tau", t_r / tau);
   sm.set("collapse.t_f", sim.time - t_release);
   sm.set("collapse.t_f_over_tau", (sim.time - t_release) / tau);
+  sm.set("collapse.stepping_seconds", sim.stepping_seconds - run.wall0);  // this invocation's
   sm.set("collapse.at_rest", run.result == Simulation::Result::Condition ? 1.0 : 0.0);
   sm.set("collapse.U_fr", U_fr);
   sm.set("collapse.Ek_fr", 0.5 * en.mass * U_fr * U_fr);
@@ -191,7 +192,7 @@ Runout summarise_collapse(const ColumnRun& run) {
   sm.set_array("profile.x", px);
   sm.set_array("profile.h", prof);
   if (run.fluid) {
-    run.fluid->summarise(sm);
+    run.fluid->summarise(sm, sim.stepping_seconds - run.wall0);
     sm.set("column.g_star", g_star);
   }
   return {Lf, Hf};
