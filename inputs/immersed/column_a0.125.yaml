@@ -18,11 +18,11 @@ talus:
   fluid:
     density: 1000.0
     viscosity: 1.0e-3
-    # One fluid step per 5 grain steps, the grains' drag refreshed in between
-    # (fluid/grain_drag): 0.35x the CPU of one per grain step, runout error within the seed
-    # spread (docs/accuracy.md, docs/coupling.md "Fluid step").
-    dt: 1.0e-3
-    solver: belos
+    # One fluid step per grain step: at this scale one per 2 grain steps blew up 0.02 s after
+    # the release of the a = 1 column and one per 5 injected 4 % of E_p(0) by 0.02 s
+    # (docs/coupling.md "Fluid step"); the reduced-scale decks take one per 5.
+    dt: 2.0e-4
+    solver: klu2  # a direct solve is faster on tanks up to a = 1 (538 nodes: 40 ms a step against 50)
     nonlinear:
       tol: 1.0e-6
       max_iterations: 10

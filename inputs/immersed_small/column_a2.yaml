@@ -13,10 +13,9 @@ talus:
   fluid:
     density: 1000.0
     viscosity: 1.0e-3
-    # One fluid step per 5 grain steps, the grains' drag refreshed in between
-    # (fluid/grain_drag): 0.35x the CPU of one per grain step, runout error within the seed
-    # spread (docs/accuracy.md, docs/coupling.md "Fluid step").
-    dt: 1.0e-3
+    # One fluid step per grain step: one per 5 (the a <= 1 decks) blew up 0.07 s after the
+    # release of this column, seed 1 (docs/coupling.md "Fluid step").
+    dt: 2.0e-4
     solver: klu2
     nonlinear:
       tol: 1.0e-6

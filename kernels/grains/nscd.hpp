@@ -29,6 +29,7 @@ struct NscdOptions {
   double active_fraction = 0.1;   // a body moved: change > fraction * tol / dt
   bool stagnation_exit = false;   // stop early when the cap cannot be beaten
   bool cycle_exit = false;        // stop when the measured change repeats exactly
+  int plateau_window = 0;         // stop when the change has not halved in this many iterations (0: off)
   bool fused = false;             // full iterations between checks in one launch
   bool incremental_colours = false;  // persisting contacts keep their colours
 };
@@ -38,6 +39,7 @@ struct NscdStats {
   double error = 0;          // change of the velocity correction times dt (m)
   bool converged = true;
   bool cycled = false;       // stopped in a cycle (the change repeated exactly)
+  bool plateaued = false;    // stopped on a plateau (no halving of the change in plateau_window)
   int contacts = 0;
   int colours = 0;
   double updates = 0;        // local solves done (fewer than contacts x iterations with an active set)
@@ -269,6 +271,8 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
   double omega = opt.omega, last_err = -1;
   CycleWatch cycle;
   int last_it = 0;
+  double plateau_err = -1;  // the change at its last halving, and when
+  int plateau_it = 0;
   bool confirm = false;  // the next iteration is a full, measured one (active set)
   st.converged = false;
   Kokkos::fence();
@@ -330,6 +334,17 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
       break;
     }
     cycle.push(st.error);
+    // A plateau: Gauss-Seidel that wanders without converging and without an exact cycle
+    // (measured on paper-scale immersed columns: 2,000 iterations on each of 7 split
+    // solves). Progress is a halving of the change since the last one; none in the
+    // window and no iteration will help.
+    if (plateau_err < 0 || st.error < 0.5 * plateau_err) {
+      plateau_err = st.error;
+      plateau_it = it;
+    } else if (opt.plateau_window > 0 && it - plateau_it >= opt.plateau_window) {
+      st.plateaued = true;
+      break;
+    }
     if (last_err > 0) {
       st.ratio = std::pow(st.error / last_err, 1.0 / (it - last_it));
       // Over-relaxation that makes the change grow falls back to plain Gauss-Seidel.

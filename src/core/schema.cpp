@@ -80,6 +80,11 @@ void grain_schema(Schema& s) {
   s.flag("nscd/cycle_exit", true,
          "stop a solve as soon as its measured change repeats exactly (Gauss-Seidel locked in a cycle, which "
          "no further iteration breaks; the step is then split, or accepted and counted in nscd.cycles)");
+  s.integer("nscd/plateau_window", 200,
+            "stop a solve whose measured change has not halved in this many iterations (0: off; Gauss-Seidel "
+            "wandering on a plateau, which no further iteration helps; the step is then split, or accepted and "
+            "counted in nscd.plateaus)",
+            0, 1000000);
   s.flag("nscd/fused_sweep", false,
          "Gauss-Seidel without active set: run the iterations between two checks in one launch (one team, "
          "a barrier between colours) instead of one launch per colour; same result; only on a machine whose "

@@ -211,6 +211,7 @@ void Engine::substep(double dt, int level, StepStats& st) {
   o.active_fraction = settings.active_fraction;
   o.stagnation_exit = settings.stagnation_exit;
   o.cycle_exit = settings.cycle_exit;
+  o.plateau_window = settings.plateau_window;
   o.fused = settings.fused_sweep;
   o.incremental_colours = settings.incremental_colours;
   Kokkos::Timer clock;
@@ -236,6 +237,7 @@ void Engine::substep(double dt, int level, StepStats& st) {
   timers.contact_updates += st.nscd.updates;
   st.total_iterations += st.nscd.iterations;
   st.cycles += st.nscd.cycled;
+  st.plateaus += st.nscd.plateaued;
   if (!export_path.empty()) {
     write_fclib(export_path, *this, dt);
     export_path.clear();

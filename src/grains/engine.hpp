@@ -40,6 +40,7 @@ struct EngineSettings {
   double active_fraction = 0.1;
   bool stagnation_exit = false;
   bool cycle_exit = true;         // a solve locked in a cycle stops at once
+  int plateau_window = 200;       // a solve whose change has not halved in this many iterations stops
   bool fused_sweep = false;       // full iterations between checks in one launch
   bool incremental_colours = true;   // persisting contacts keep their colours
   int max_splits = 2;             // an unconverged step is redone as two of dt/2, tol/2
@@ -60,6 +61,7 @@ struct StepStats {
   int splits = 0;            // solves that failed and were redone as two halves
   int unconverged = 0;       // sub-steps accepted at the cap after the last split
   int cycles = 0;            // solves stopped in a cycle (cycle_exit)
+  int plateaus = 0;          // solves stopped on a plateau (plateau_window)
   int projected = 0;         // contacts pushed back to the overlap allowance (overlap_projection)
   double worst_error = 0;    // their largest error (m)
   double max_overlap = 0;    // largest overlap measured from the positions at detection (m)

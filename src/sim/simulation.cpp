@@ -47,6 +47,7 @@ EngineSettings engine_settings(const Deck& deck) {
   s.active_fraction = deck.num("nscd/active_fraction");
   s.stagnation_exit = deck.flag("nscd/stagnation_exit");
   s.cycle_exit = deck.flag("nscd/cycle_exit");
+  s.plateau_window = deck.integer("nscd/plateau_window");
   s.fused_sweep = deck.flag("nscd/fused_sweep");
   s.incremental_colours = deck.flag("nscd/incremental_colours");
   s.max_splits = deck.integer("nscd/max_splits");
@@ -221,11 +222,15 @@ void Simulation::check_state() {
       where(c.b);
     }
   }
+  throw blow_up(os.str(), "a smaller nscd/dt or a tighter nscd/tol");
+}
+
+BlowUp Simulation::blow_up(const std::string& what, const char* advice) const {
   std::ostringstream msg;
-  msg << "numerical blow-up at t = " << time << " s (step " << step << ", stage " << stage_name << "): " << os.str()
-      << "; the last good checkpoint (if any) is " << out.path("checkpoint.h5")
-      << "; try a smaller nscd/dt or a tighter nscd/tol";
-  throw BlowUp(msg.str());
+  msg.precision(6);
+  msg << "numerical blow-up at t = " << time << " s (step " << step << ", stage " << stage_name << "): " << what
+      << "; the last good checkpoint (if any) is " << out.path("checkpoint.h5") << "; try " << advice;
+  return BlowUp(msg.str());
 }
 
 std::string Simulation::describe_grain(int b) const {
@@ -247,14 +252,11 @@ void Simulation::check_energy(double ed) {
   auto v = engine.bodies.v;
   auto speed = KOKKOS_LAMBDA(int k) { return Kokkos::Experimental::sqrt(v(k, 0) * v(k, 0) + v(k, 1) * v(k, 1)); };
   const int grain = first_at(engine.bodies.n, largest(engine.bodies.n, speed), speed);
-  std::ostringstream msg;
-  msg.precision(6);
-  msg << "numerical blow-up at t = " << time << " s (step " << step << ", stage " << stage_name
-      << "): energy injected, E_d = " << ed / ep0 << " E_p(0) below -run/max_energy_gain = " << -max_energy_gain_
-      << " E_p(0); fastest " << (grain < engine.bodies.n ? describe_grain(grain) : std::string("grain: none"))
-      << "; the last good checkpoint (if any) is " << out.path("checkpoint.h5")
-      << "; try a smaller nscd/dt or fluid/dt";
-  throw BlowUp(msg.str());
+  std::ostringstream os;
+  os.precision(6);
+  os << "energy injected, E_d = " << ed / ep0 << " E_p(0) below -run/max_energy_gain = " << -max_energy_gain_
+     << " E_p(0); fastest " << (grain < engine.bodies.n ? describe_grain(grain) : std::string("grain: none"));
+  throw blow_up(os.str(), "a smaller nscd/dt or fluid/dt");
 }
 
 void Simulation::progress(double t_end) {
@@ -281,6 +283,7 @@ void Simulation::grain_step() {
   total_splits += last.splits;
   unconverged_steps += last.unconverged;
   cycles += last.cycles;
+  plateaus += last.plateaus;
   projected += last.projected;
   worst_error = std::max(worst_error, last.worst_error);
   max_overlap = std::max(max_overlap, last.max_overlap);

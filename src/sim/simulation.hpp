@@ -77,6 +77,7 @@ class Simulation {
   long total_splits = 0;       // solves redone as two halves
   long unconverged_steps = 0;  // sub-steps accepted at the cap
   long cycles = 0;             // solves stopped in a cycle
+  long plateaus = 0;           // solves stopped on a plateau
   long projected = 0;          // contacts pushed back by nscd/overlap_projection
   double worst_error = 0;      // their largest error (m)
   double max_overlap = 0;      // largest overlap measured from positions (m)
@@ -113,6 +114,7 @@ class Simulation {
     f("total_splits", "nscd.splits", total_splits, false);
     f("unconverged_steps", "nscd.unconverged_steps", unconverged_steps, false);
     f("cycles", "nscd.cycles", cycles, true);
+    f("plateaus", "nscd.plateaus", plateaus, true);
     f("projected", "nscd.projected_contacts", projected, true);
     f("worst_error", "nscd.worst_unconverged_error", worst_error, false);
     f("max_overlap", "nscd.max_overlap", max_overlap, false);
@@ -129,6 +131,8 @@ class Simulation {
   void check_state();  // BlowUp when the last step is not sound
   void check_energy(double ed);  // BlowUp when E_d < -run/max_energy_gain E_p(0) (series rows)
   std::string describe_grain(int b) const;  // "grain b at (x, y) m, velocity (vx, vy) m/s"
+  // The blow-up error: when and where (t, step, stage), what, the last checkpoint, advice.
+  BlowUp blow_up(const std::string& what, const char* advice) const;
   OverlapAt deepest_contact() const;  // of the last sub-step
   double max_grain_speed_, max_overlap_, max_energy_gain_;  // its limits (run/), read once
   long export_step_;                      // run/export_contact_step

@@ -95,6 +95,7 @@ inline void apply_variant(EngineSettings& s) {
     s.alternate_order = s.fused_sweep = s.incremental_colours = s.stagnation_exit = false;
     s.check_every = 1;
     s.max_splits = 0;
+    s.plateau_window = 0;
   } else if (name == "overrelaxed") {
     s.omega = 1.4;
     s.alternate_order = true;

@@ -52,6 +52,7 @@ Engine settled_pile(const EngineSettings& s) {
     auto settle = test::settings(0, -9.81, 0.9, 0.3);
     settle.tol = 1e-6;
     settle.substep_fraction = 0.125;
+    settle.plateau_window = 0;  // the pile these tests were written on
     Engine e(settle);
     unsigned long long seed = 77;
     for (int i = 0; i < 40; ++i)
@@ -80,6 +81,10 @@ EngineSettings pile_settings() {
   s.tol = 1e-8;
   s.max_iterations = 5000;
   s.substep_fraction = 0.125;
+  // At tol 1e-8 the kicked pile's first solves pass 200 iterations without halving their
+  // change on the way to converging (1,095 iterations): the options are tested without the
+  // plateau exit, which Plateau.* tests on its own.
+  s.plateau_window = 0;
   return s;
 }
 
@@ -182,6 +187,47 @@ TEST(Stagnation, GivesUpBeforeTheCapWhenTheRateCannotReachTol) {
   auto st = e.step(2e-4);
   EXPECT_FALSE(st.nscd.converged);
   EXPECT_LT(st.nscd.iterations, s.max_iterations);
+}
+
+// A change that no longer halves: with tol out of reach the change of Gauss-Seidel
+// floors at round-off, and the plateau exit stops the solve long before the cap, counted;
+// without it the solve runs to the cap. A solve that keeps halving its change within the
+// window is left as it was, bit for bit (the kicked pile's first solve takes 1,095
+// iterations; a window of 50 stops it, and the split halves then take 10).
+TEST(Plateau, StopsASolveWhoseChangeNoLongerHalves) {
+  auto s = pile_settings();
+  s.tol = 1e-20;
+  s.max_iterations = 5000;
+  s.max_splits = 0;
+  s.cycle_exit = false;
+  for (int window : {0, 50}) {
+    s.plateau_window = window;
+    Engine e = settled_pile(s);
+    kick(e);
+    auto st = e.step(2e-4);
+    EXPECT_FALSE(st.nscd.converged);
+    if (window == 0) {
+      EXPECT_EQ(st.nscd.iterations, s.max_iterations);
+      EXPECT_FALSE(st.nscd.plateaued);
+    } else {
+      EXPECT_LT(st.nscd.iterations, s.max_iterations / 2);
+      EXPECT_TRUE(st.nscd.plateaued);
+      EXPECT_EQ(st.plateaus, 1);
+    }
+  }
+  auto c = pile_settings();
+  Engine a = settled_pile(c), b = settled_pile(c);
+  b.settings.plateau_window = 1000;
+  for (int i = 0; i < 5; ++i) {
+    kick(a);
+    kick(b);
+    auto sa = a.step(2e-4), sb = b.step(2e-4);
+    ASSERT_TRUE(sa.nscd.converged);
+    EXPECT_EQ(sa.total_iterations, sb.total_iterations);
+    EXPECT_EQ(sb.plateaus, 0);
+  }
+  auto ha = test::read(a), hb = test::read(b);
+  for (size_t k = 0; k < ha.vx.size(); ++k) ASSERT_EQ(ha.vx[k], hb.vx[k]) << k;
 }
 
 // One launch per k iterations (one team, barriers between colours) is the per-colour

@@ -103,6 +103,7 @@ void use_preparation_settings(ColumnRun& run) {
     es.alternate_order = es.active_set = es.fused_sweep = es.incremental_colours = es.stagnation_exit = es.cycle_exit = false;
     es.check_every = 1;
     es.max_splits = 0;
+    es.plateau_window = 0;
     es.overlap_projection = 0;
   }
 }
