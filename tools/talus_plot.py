@@ -283,14 +283,31 @@ def fig_energies(run):
     ax.plot(t, ekx, color="tab:red", lw=1.5, label=r"$E_{kx}$")
     ax.plot(t, eky, color="tab:blue", lw=1.5, label=r"$E_{ky}$")
     ax.plot(t, ekr, color="tab:green", lw=1.5, label=r"$E_{kr}$")
-    ax.plot(t, ed, color="tab:purple", lw=1.8, ls="--", label=r"$E_d = E_p(0) - E_p - E_k$")
+    immersed = has(run.s, "ekf", "ed")
+    if immersed:  # E_p with g*, the fluid's kinetic energy counted: the run's own E_d column
+        ekf, ed = run.rows("ekf", "ed") if run.collapse is not None else (run.s["ekf"], run.s["ed"])
+        ax.plot(t, ekf, color="tab:cyan", lw=1.5, label=r"$E_{kf}$ (fluid)")
+        ax.plot(t, ed, color="tab:purple", lw=1.8, ls="--", label=r"$E_d$ (buoyant $E_p$, with $E_{kf}$)")
+    else:
+        ax.plot(t, ed, color="tab:purple", lw=1.8, ls="--", label=r"$E_d = E_p(0) - E_p - E_k$")
     ax.axhline(0, color="0.5", lw=0.6)
     ax.set_xlabel(xlabel)
     ax.set_ylabel("energy per unit depth (J/m)")
     ax.set_title(title)
     ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=9)
     fig.tight_layout()
-    return run.save(fig, "energies.png")
+    out = run.save(fig, "energies.png")
+    if immersed:  # grains and fluid kinetic energy on a log axis: the slow immersed creep
+        fig, ax = plt.subplots(figsize=(6.5, 4))
+        ax.semilogy(t, np.maximum(ek, 1e-12), color="tab:red", lw=1.5, label=r"$E_k$ grains")
+        ax.semilogy(t, np.maximum(ekf, 1e-12), color="tab:cyan", lw=1.5, label=r"$E_{kf}$ fluid")
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel("kinetic energy per unit depth (J/m)")
+        ax.set_title("Kinetic energy of the grains and the fluid")
+        ax.legend(fontsize=9)
+        fig.tight_layout()
+        run.save(fig, "kinetic.png")
+    return out
 
 
 def fig_fabric(run):
