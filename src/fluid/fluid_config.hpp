@@ -69,6 +69,7 @@ struct FluidConfig {
   double nl_rtol = 1e-8;
   double nl_atol = 1e-12;
   int nl_max_iterations = 30;
+  bool reuse_factorisation = true;   // time steps: one factorisation / preconditioner per step
   double pseudo_dt = 0.0;  // steady: pseudo-transient continuation start step, 0 = off
 
   double c_supg = 1.0;

@@ -41,6 +41,9 @@ void fluid_schema(Schema& s) {
   s.num("fluid/nonlinear/abs_tol", 1e-12, "absolute residual norm that ends the iterations", 0.0,
         inf);
   s.integer("fluid/nonlinear/max_iterations", 30, "iteration limit per step", 1, 10000);
+  s.flag("fluid/nonlinear/reuse_factorisation", true,
+         "time steps: the step's first factorisation (KLU2) or preconditioner (Belos) serves its later "
+         "iterations (a chord iteration with KLU2); each step still starts from a fresh one");
   s.num("fluid/nonlinear/pseudo_dt", 0.0,
         "steady solves: first pseudo-time step of pseudo-transient continuation (0: plain Newton)",
         0.0, inf);
@@ -217,6 +220,7 @@ FluidConfig config_from_deck(const Deck& deck) {
   c.nl_atol = deck.num("fluid/nonlinear/abs_tol");
   c.nl_max_iterations = deck.integer("fluid/nonlinear/max_iterations");
   c.pseudo_dt = deck.num("fluid/nonlinear/pseudo_dt");
+  c.reuse_factorisation = deck.flag("fluid/nonlinear/reuse_factorisation");
   c.c_supg = deck.num("fluid/stabilization/supg");
   c.c_pspg = deck.num("fluid/stabilization/pspg");
   c.c_lsic = deck.num("fluid/stabilization/lsic");

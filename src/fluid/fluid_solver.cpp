@@ -543,7 +543,13 @@ NonlinearStats FluidSolver::nonlinear_solve(double inv_dt, bool steady) {
     if (it >= cfg_.nl_max_iterations) break;
     rhs_->update(-1.0, *R_->getVector(0), 0.0);
     dx_->putScalar(0.0);
-    linear_->update();
+    // A time step's Jacobian changes little between its iterations: with reuse its first
+    // factorisation serves them all (a chord iteration with KLU2, an older preconditioner
+    // with Belos). Every step starts from a fresh one, so a restart stays bit for bit.
+    if (it == 0 || steady || !cfg_.reuse_factorisation) {
+      linear_->update();
+      ++st.setups;
+    }
     SolveStats ls = linear_->solve(*rhs_, *dx_);
     st.linear_iterations += ls.iterations;
     st.solve_seconds += ls.setup_seconds + ls.solve_seconds;

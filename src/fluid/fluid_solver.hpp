@@ -39,6 +39,7 @@ struct NonlinearStats {
   double linear_setup_seconds = 0;  // preconditioner / factorisation
   double linear_solve_seconds = 0;  // Krylov iterations / triangular solves
   double achieved_tol = 0;          // last linear solve
+  int setups = 0;                   // factorisations / preconditioner set-ups
   long long elements_assembled = 0;
 };
 

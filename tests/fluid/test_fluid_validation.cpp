@@ -194,3 +194,33 @@ TEST(FluidValidation, SemiImplicitDragStepIsExact) {
     err = std::max({err, std::abs(sol[i] - v), std::abs(sol[i + 1])});
   EXPECT_LT(err, 1e-10 * v);
 }
+
+// A time step's first factorisation serving its later Newton iterations
+// (fluid/nonlinear/reuse_factorisation): one set-up per step instead of one per iteration,
+// every step converged, and the flow the same to the Newton tolerance. Unsteady Re = 100
+// cavity from rest, 5 steps of 0.05 (the lid's impulsive start: the nonlinear steps).
+TEST(FluidValidation, ReusedFactorisationGivesTheSameFlow) {
+  std::vector<double> u[2];
+  for (int reuse = 0; reuse < 2; ++reuse) {
+    FluidConfig c = cases::cavity(16, 100.0);
+    c.steady = false;
+    c.nl_rtol = 1e-10;
+    c.reuse_factorisation = reuse == 1;
+    FluidSolver s(c, MPI_COMM_WORLD);
+    for (int k = 0; k < 5; ++k) {
+      auto st = s.step(0.05);
+      ASSERT_TRUE(st.converged) << "reuse " << reuse << " step " << k;
+      EXPECT_GE(st.iterations, 2);
+      if (reuse) EXPECT_EQ(st.setups, 1);
+      else EXPECT_EQ(st.setups, st.iterations);
+    }
+    u[reuse] = s.gather_solution();
+  }
+  double du = 0, umax = 0;
+  for (size_t i = 0; i < u[0].size(); i += 3) {
+    du = std::max({du, std::abs(u[0][i] - u[1][i]), std::abs(u[0][i + 1] - u[1][i + 1])});
+    umax = std::max(umax, std::hypot(u[0][i], u[0][i + 1]));
+  }
+  EXPECT_GT(umax, 0.5);  // the lid moves at 1
+  EXPECT_LT(du, 1e-7 * umax);
+}
