@@ -3,7 +3,6 @@
 
 #include <mpi.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -13,10 +12,6 @@
 namespace talus {
 
 namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 // The fluid module's own checks, for every deck with a fluid section (any scene kind),
 // registered from here: the deck loader knows no module.
 [[maybe_unused]] const bool registered = register_deck_check("*", [](const Deck& deck) {
@@ -56,27 +51,27 @@ ImmersedFluid::ImmersedFluid(const Deck& deck, Output& out, double floor_end, do
 }
 
 void ImmersedFluid::exchange(Engine& e) {
-  const auto t0 = std::chrono::steady_clock::now();
+  Kokkos::Timer clock;
   auto cs = coupler_->exchange(*solver_, e.bodies, e.disks);
   if (cs.clamped > max_clamped_) {
     out_.log("immersed: porosity clamped to fluid/porosity_min at " + std::to_string(cs.clamped) + " nodes");
     max_clamped_ = cs.clamped;
   }
   max_outside_ = std::max(max_outside_, long(cs.outside));
-  exchange_seconds_ += seconds_since(t0);
+  exchange_seconds_ += clock.seconds();
 }
 
 void ImmersedFluid::refresh(Engine& e) {
   if (!refresh_drag_ || every_ == 1) return;
-  const auto t0 = std::chrono::steady_clock::now();
+  Kokkos::Timer clock;
   coupler_->refresh(e.bodies, e.disks);
-  exchange_seconds_ += seconds_since(t0);
+  exchange_seconds_ += clock.seconds();
 }
 
 void ImmersedFluid::advance() {
-  const auto t0 = std::chrono::steady_clock::now();
+  Kokkos::Timer clock;
   auto st = solver_->step(fluid_dt_);
-  solve_seconds_ += seconds_since(t0);
+  solve_seconds_ += clock.seconds();
   ++fluid_steps_;
   max_step_linear_ = std::max(max_step_linear_, long(st.linear_iterations));
   newton_its_ += st.iterations;
