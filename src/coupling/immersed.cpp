@@ -129,6 +129,10 @@ void ImmersedFluid::save(h5::File* f) {
   f->write("fluid/porosity", st.porosity.data(), {nn});
   f->write("fluid/porosity_old", st.porosity_old.data(), {nn});
   if (!st.projection.empty()) f->write("fluid/projection", st.projection.data(), {nn, 3});
+  if (!st.pivot_values.empty()) {
+    f->attr("fluid.pivot_age", double(st.pivot_age));
+    f->write("fluid/pivot_values", st.pivot_values.data(), {st.pivot_values.size()});
+  }
   // What the grain steps between two exchanges refresh the drag from (Coupler::refresh).
   if (coupler_->exchange_force.extent(0) > 0) {
     f->write_view("fluid/held_force", coupler_->exchange_force, coupler_->exchange_force.extent(0));
@@ -155,6 +159,10 @@ void ImmersedFluid::restore(const h5::File& f) {
   st.porosity = read_all(f, "fluid/porosity");
   st.porosity_old = read_all(f, "fluid/porosity_old");
   if (f.exists("fluid/projection")) st.projection = read_all(f, "fluid/projection");
+  if (f.exists("fluid/pivot_values")) {
+    st.pivot_values = read_all(f, "fluid/pivot_values");
+    st.pivot_age = int(f.attr_num("fluid.pivot_age"));
+  }
   solver_->restore_state(st);
   if (f.exists("fluid/held_force")) {  // older checkpoints: the forces are held until the next exchange
     coupler_->exchange_force = f.read_view<vec2_v>("fluid/held_force", "Coupling::exchange_force");
@@ -175,6 +183,10 @@ void ImmersedFluid::summarise(Summary& s, double collapse_seconds) {
   s.set("fluid.dt", fluid_dt_);
   for (auto [name, v] : counters()) s.set(name, double(*v));
   s.set("fluid.final_ek", kinetic_energy());
+  if (const auto* d = solver_->direct_stats()) {  // this segment's, like the timers
+    s.set("fluid.klu_fresh", double(d->fresh));
+    s.set("fluid.klu_refactors", double(d->refactors));
+  }
   s.set("fluid.exchange_seconds", exchange_seconds_);
   s.set("fluid.solve_seconds", solve_seconds_);
   if (collapse_seconds > 0) s.set("fluid.wall_share", (exchange_seconds_ + solve_seconds_) / collapse_seconds);

@@ -81,6 +81,7 @@ struct FluidConfig {
   Convection convection = Convection::Conservative;
 
   std::string solver = "belos";          // belos | klu2
+  int direct_refresh_every = 50;         // KLU2: fresh pivots every this many factorisations
   std::string krylov = "GMRES";          // Belos solver name
   std::string preconditioner = "RILUK";  // Ifpack2 name or NONE
   Teuchos::ParameterList belos;

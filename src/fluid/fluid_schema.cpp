@@ -60,7 +60,7 @@ void fluid_schema(Schema& s) {
          "projection on P1, Codina 2000; lagged, updated every nonlinear iteration)",
          {"none", "orthogonal"});
 
-  s.text("fluid/solver", "belos", "linear solver: Belos Krylov + Ifpack2, or Amesos2 KLU2 (direct)",
+  s.text("fluid/solver", "belos", "linear solver: Belos Krylov + Ifpack2, or KLU2 (direct, factored on one rank)",
          {"belos", "klu2"});
   s.text("fluid/krylov", "GMRES", "Belos solver name (GMRES, TFQMR, BICGSTAB, ...)");
   s.text("fluid/preconditioner", "RILUK", "Ifpack2 preconditioner",
@@ -68,6 +68,12 @@ void fluid_schema(Schema& s) {
   s.free("fluid/belos", "Belos parameter list, passed as is (e.g. Maximum Iterations, Num Blocks)");
   s.free("fluid/ifpack2", "Ifpack2 parameter list, passed as is (e.g. fact: iluk level-of-fill)");
   s.flag("fluid/verbose", false, "print every nonlinear and linear iteration");
+  s.section("fluid/direct", "KLU2 (fluid/solver klu2)");
+  s.integer("fluid/direct/refresh_every", 50,
+            "factorisations between fresh pivot choices: the others keep the last pivots "
+            "(klu_refactor, 4x cheaper), refreshed at once if rcond falls below 1e-2 of the "
+            "fresh one's; 1: fresh pivots every time",
+            1, 1000000);
 
   s.section("fluid/mesh", "gmsh mesh built on rank 0, or a .msh file");
   s.text("fluid/mesh/type", "rectangle", "geometry", {"rectangle", "channel_cylinder", "file"});
@@ -229,6 +235,7 @@ FluidConfig config_from_deck(const Deck& deck) {
                      ? SubscaleProjection::Orthogonal
                      : SubscaleProjection::None;
   c.solver = deck.text("fluid/solver");
+  c.direct_refresh_every = deck.integer("fluid/direct/refresh_every");
   c.krylov = deck.text("fluid/krylov");
   c.preconditioner = deck.text("fluid/preconditioner");
   if (deck.has("fluid/belos")) c.belos = deck.list("fluid/belos");

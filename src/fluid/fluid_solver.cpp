@@ -526,7 +526,12 @@ NonlinearStats FluidSolver::nonlinear_solve(double inv_dt, bool steady) {
     // step), so the converged state solves the OSS equations; both must have settled.
     double pi_norm = 0.0;
     const double dpi = oss ? update_projection(inv_dt, &pi_norm) : 0.0;
-    assemble_system(inv_dt, inv_pseudo, true);
+    // A time step's Jacobian changes little between its iterations: with reuse its first
+    // factorisation serves them all (a chord iteration with KLU2, an older preconditioner
+    // with Belos), so the later iterations assemble the residual alone. Every step starts
+    // from a fresh Jacobian.
+    const bool new_jacobian = it == 0 || steady || !cfg_.reuse_factorisation;
+    assemble_system(inv_dt, inv_pseudo, new_jacobian);
     const double r = residual_norm();
     ta.stop();
     st.assembly_seconds += ta.totalElapsedTime();
@@ -543,10 +548,7 @@ NonlinearStats FluidSolver::nonlinear_solve(double inv_dt, bool steady) {
     if (it >= cfg_.nl_max_iterations) break;
     rhs_->update(-1.0, *R_->getVector(0), 0.0);
     dx_->putScalar(0.0);
-    // A time step's Jacobian changes little between its iterations: with reuse its first
-    // factorisation serves them all (a chord iteration with KLU2, an older preconditioner
-    // with Belos). Every step starts from a fresh one, so a restart stays bit for bit.
-    if (it == 0 || steady || !cfg_.reuse_factorisation) {
+    if (new_jacobian) {
       linear_->update();
       ++st.setups;
     }
@@ -618,6 +620,10 @@ FluidSolver::State FluidSolver::gather_state() const {
   s.porosity = gather_porosity();
   s.porosity_old = gather_nodal(porosity_old_owned_, 1);
   if (!proj_prev_.is_null()) s.projection = gather_nodal(owned_values(*proj_prev_), kDofs);
+  if (const DirectSolver* d = linear_->direct()) {
+    s.pivot_values = d->pivot_values();
+    s.pivot_age = d->since_fresh();
+  }
   return s;
 }
 
@@ -633,6 +639,9 @@ void FluidSolver::restore_state(const State& s) {
   refresh_porosity_overlap();
   set_owned_values(*x_, s.solution.data() + kDofs * owned_begin_);
   if (oss) set_owned_values(*proj_prev_, s.projection.data() + kDofs * owned_begin_);
+  // Without pivots (Belos, an older checkpoint) KLU2 chooses them afresh: the run continues,
+  // not bit for bit.
+  if (DirectSolver* d = linear_->direct()) d->restore(s.pivot_values, s.pivot_age);
 }
 
 PointValues FluidSolver::sample(const std::vector<double>& points) const {

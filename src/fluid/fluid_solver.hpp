@@ -92,9 +92,17 @@ class FluidSolver {
     std::vector<double> solution;                 // 3 per node (vx, vy, p)
     std::vector<double> porosity, porosity_old;   // 1 per node (d phi / dt uses both)
     std::vector<double> projection;               // orthogonal subscales: the last Pi_h, 3 per node
+    // KLU2 on the rank that factors: the values its pivots were chosen for, and the
+    // factorisations since (DirectSolver); empty otherwise.
+    std::vector<double> pivot_values;
+    int pivot_age = 0;
   };
   State gather_state() const;         // collective
   void restore_state(const State& s);  // this rank's owned slice of every field
+  // KLU2's counts of fresh and kept pivots on the rank that factors; null otherwise.
+  const DirectStats* direct_stats() const {
+    return linear_->direct() ? &linear_->direct()->stats() : nullptr;
+  }
   // Point evaluation (collective: gathers the solution).
   PointValues sample(const std::vector<double>& points) const;
   // Force of the fluid on the boundary group (sum of consistent reactions at its

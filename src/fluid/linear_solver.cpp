@@ -1,8 +1,7 @@
-// Belos + Ifpack2, or Amesos2 KLU2. Parameter sublists come straight from the deck;
-// only missing keys get talus defaults.
+// Belos + Ifpack2, or KLU2 (fluid/direct_solver.hpp). Parameter sublists come straight
+// from the deck; only missing keys get talus defaults.
 #include "fluid/linear_solver.hpp"
 
-#include <Amesos2.hpp>
 #include <BelosLinearProblem.hpp>
 #include <BelosSolverFactory.hpp>
 #include <BelosTpetraAdapter.hpp>
@@ -20,7 +19,6 @@ using prec_t = Ifpack2::Preconditioner<scalar_t, lo_t, go_t, fnode_t>;
 using row_t = Tpetra::RowMatrix<scalar_t, lo_t, go_t, fnode_t>;
 using belos_t = Belos::SolverManager<scalar_t, mv_t, op_t>;
 using problem_t = Belos::LinearProblem<scalar_t, mv_t, op_t>;
-using direct_t = Amesos2::Solver<crs_t, mv_t>;
 
 struct LinearSolver::Impl {
   FluidConfig cfg;
@@ -28,16 +26,16 @@ struct LinearSolver::Impl {
   Teuchos::RCP<prec_t> prec;
   Teuchos::RCP<belos_t> krylov;
   Teuchos::RCP<Teuchos::ParameterList> belos_params;
-  Teuchos::RCP<direct_t> direct;
+  std::unique_ptr<DirectSolver> direct;  // KLU2: the rank that factors (0) only
+  std::vector<int> direct_rows;          // the factored matrix's row offsets, as KLU2 reads them
   // More than one rank: the matrix is first gathered onto rank 0 (all rows there, the
-  // identity column order), which Amesos2 then factors; its own gather of a matrix
-  // with an arbitrary column map gave wrong solves in 13.2.
+  // identity column order), which KLU2 then factors (Amesos2's own gather of a matrix
+  // with an arbitrary column map gave wrong solves in 13.2).
   Teuchos::RCP<const map_t> root_map;
   Teuchos::RCP<import_t> to_root;
   Teuchos::RCP<crs_t> A_root;
   Teuchos::RCP<const map_t> self_map;  // rank 0: all rows, MPI_COMM_SELF
   Teuchos::RCP<crs_t> A_self;
-  bool direct_symbolic = false;
   bool initialized = false;
   double setup_seconds = 0;
 };
@@ -45,7 +43,10 @@ struct LinearSolver::Impl {
 LinearSolver::LinearSolver(const FluidConfig& cfg, Teuchos::RCP<crs_t> A) : impl_(new Impl) {
   impl_->cfg = cfg;
   impl_->A = A;
-  if (cfg.solver == "klu2") return;
+  if (cfg.solver == "klu2") {
+    if (A->getComm()->getRank() == 0) impl_->direct.reset(new DirectSolver(cfg.direct_refresh_every));
+    return;
+  }
   if (cfg.solver != "belos") throw std::runtime_error("fluid/solver: unknown '" + cfg.solver + "'");
   auto bp = Teuchos::rcp(new Teuchos::ParameterList(cfg.belos));
   bp->get("Maximum Iterations", 1000);
@@ -62,7 +63,8 @@ LinearSolver::LinearSolver(const FluidConfig& cfg, Teuchos::RCP<crs_t> A) : impl
 
 LinearSolver::~LinearSolver() = default;
 
-double LinearSolver::last_setup_seconds() const { return impl_->setup_seconds; }
+DirectSolver* LinearSolver::direct() { return impl_->direct.get(); }
+const DirectSolver* LinearSolver::direct() const { return impl_->direct.get(); }
 
 void LinearSolver::update() {
   Teuchos::Time timer("setup", true);
@@ -105,7 +107,7 @@ void LinearSolver::update() {
         hc(k) = static_cast<lo_t>(colmap->getGlobalElement(lm.graph.entries(k)));
         hv(k) = lm.values(k);
       }
-      // Sort each row by column (Amesos2 expects sorted rows).
+      // Sort each row by column (KLU2 expects sorted rows).
       for (size_t i = 0; i + 1 < hr.extent(0); ++i) {
         std::vector<std::pair<lo_t, double>> row;
         for (size_t k = hr(i); k < hr(i + 1); ++k) row.emplace_back(hc(k), hv(k));
@@ -122,14 +124,11 @@ void LinearSolver::update() {
       I.A_self->fillComplete(I.self_map, I.self_map);
       M = I.A_self;
     }
-    if (I.direct.is_null()) I.direct = Amesos2::create<crs_t, mv_t>("KLU2", M);
-    if (!I.direct_symbolic) {
-      I.direct->symbolicFactorization();
-      I.direct_symbolic = true;
-    } else if (M != I.A) {
-      I.direct->setA(M, Amesos2::SYMBFACT);  // same pattern, new values
-    }
-    I.direct->numericFactorization();
+    auto lm = M->getLocalMatrixHost();
+    const int n = static_cast<int>(lm.numRows());
+    if (I.direct_rows.empty())
+      I.direct_rows.assign(lm.graph.row_map.data(), lm.graph.row_map.data() + n + 1);
+    I.direct->factor(n, I.direct_rows.data(), lm.graph.entries.data(), lm.values.data());
   } else if (I.cfg.preconditioner != "NONE" && I.cfg.preconditioner != "none") {
     if (I.prec.is_null()) {
       Teuchos::RCP<const row_t> rowA = I.A;
@@ -159,32 +158,22 @@ void LinearSolver::update() {
 SolveStats LinearSolver::solve(const mv_t& b, mv_t& x) {
   auto& I = *impl_;
   SolveStats st;
-  st.setup_seconds = I.setup_seconds;
+  st.setup_seconds = I.setup_seconds;  // counted once: a reused set-up costs nothing more
+  I.setup_seconds = 0;
   Teuchos::Time timer("solve", true);
   auto X = Teuchos::rcpFromRef(x);
   auto B = Teuchos::rcpFromRef(b);
   if (I.cfg.solver == "klu2") {
     if (I.root_map.is_null()) {
-      I.direct->setX(X);
-      I.direct->setB(B);
-      I.direct->solve();
+      x.assign(b);
+      auto hx = x.getLocalViewHost(Tpetra::Access::ReadWrite);
+      I.direct->solve(hx.data());
     } else {
-      mv_t Xr(I.root_map, 1), Br(I.root_map, 1);
-      Br.doImport(b, *I.to_root, Tpetra::INSERT);
+      mv_t Xr(I.root_map, 1);
+      Xr.doImport(b, *I.to_root, Tpetra::INSERT);
       if (I.A->getComm()->getRank() == 0) {
-        auto Xs = Teuchos::rcp(new mv_t(I.self_map, 1));
-        auto Bs = Teuchos::rcp(new mv_t(I.self_map, 1));
-        {
-          auto hb = Br.getLocalViewHost(Tpetra::Access::ReadOnly);
-          auto hs = Bs->getLocalViewHost(Tpetra::Access::OverwriteAll);
-          Kokkos::deep_copy(hs, hb);
-        }
-        I.direct->setX(Xs);
-        I.direct->setB(Bs);
-        I.direct->solve();
-        auto hx = Xs->getLocalViewHost(Tpetra::Access::ReadOnly);
-        auto hr = Xr.getLocalViewHost(Tpetra::Access::OverwriteAll);
-        Kokkos::deep_copy(hr, hx);
+        auto hx = Xr.getLocalViewHost(Tpetra::Access::ReadWrite);
+        I.direct->solve(hx.data());
       }
       x.doExport(Xr, *I.to_root, Tpetra::INSERT);
     }

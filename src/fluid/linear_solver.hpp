@@ -1,12 +1,13 @@
 #pragma once
 // Linear solves of the fluid: Belos (GMRES by default) preconditioned by Ifpack2, both
-// configured by the deck's sublists, or Amesos2 KLU2 as the direct reference.
+// configured by the deck's sublists, or KLU2 (direct, on one rank: DirectSolver).
 // The matrix keeps its graph for the whole run: symbolic set-up happens once, the
 // numeric set-up after every assembly (update()).
 #include <Teuchos_RCP.hpp>
 #include <memory>
 #include <string>
 
+#include "fluid/direct_solver.hpp"
 #include "fluid/fluid_config.hpp"
 #include "kernels/fluid/types.hpp"
 
@@ -35,7 +36,9 @@ class LinearSolver {
   ~LinearSolver();
   void update();  // numeric factorisation / preconditioner after the values changed
   SolveStats solve(const mv_t& b, mv_t& x);  // x: initial guess in, solution out
-  double last_setup_seconds() const;
+  // KLU2 on the rank that factors (its pivots are part of a checkpoint); null otherwise.
+  DirectSolver* direct();
+  const DirectSolver* direct() const;
 
  private:
   struct Impl;

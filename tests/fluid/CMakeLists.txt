@@ -58,3 +58,5 @@ talus_deck_test(fluid_mesh_deck_tank_just_enough DECK ${CMAKE_SOURCE_DIR}/tests/
 string(REPLACE "&" ";--set;" _graded_args "${_graded}")
 talus_deck_test(fluid_mesh_deck_graded_ok DECK ${CMAKE_SOURCE_DIR}/inputs/fluid_rest.yaml EXPECT_RC 0 REGEX "ok"
                 LABELS unit fluid ARGS check @DECK@ --set ${_graded_args})
+# Issue 13: KLU2 with kept pivots (klu_refactor), its refresh guard and its restart state.
+talus_gtest(test_direct_solver SOURCES test_direct_solver.cpp LABELS unit fluid)
