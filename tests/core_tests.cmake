@@ -129,6 +129,11 @@ talus_script_test(restart_immersed restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tin
 # between two fluid steps, which resume in phase (counted from the checkpointed release step).
 talus_script_test(restart_immersed_two_grain_steps restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_immersed.yaml
                   FLUID=1 SETS=fluid/dt=4e-4 LABELS regression coupling)
+# ... with Belos preconditioned by a KLU2 factorisation kept for 7 set-ups: the stops fall
+# inside a window, so the resumed run must rebuild the preconditioner from the checkpointed
+# values it was made from (fluid/pivot_values), not from the matrix at the restart.
+talus_script_test(restart_immersed_lagged_lu restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_immersed.yaml FLUID=1
+                  "SETS=fluid/solver=belos|fluid/preconditioner=KLU2|fluid/direct/lag=7" LABELS regression coupling)
 # ... on 2 ranks (the fluid distributed: gathered to rank 0 for the checkpoint, each rank
 # takes its slice back by node id).
 talus_script_test(restart_immersed_two_ranks restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_immersed.yaml FLUID=1

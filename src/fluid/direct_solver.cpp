@@ -34,7 +34,8 @@ struct DirectSolver::Klu {
   KLU2::klu_numeric<double, int>* numeric = nullptr;
 };
 
-DirectSolver::DirectSolver(int refresh_every) : klu_(new Klu), refresh_every_(refresh_every) {
+DirectSolver::DirectSolver(int refresh_every, bool lagged)
+    : klu_(new Klu), refresh_every_(refresh_every), lagged_(lagged) {
   if (refresh_every_ < 1) throw std::invalid_argument("DirectSolver: refresh_every < 1");
   KLU2::klu_defaults<double, int>(&klu_->common);
 }
@@ -64,7 +65,7 @@ void DirectSolver::fresh(const double* vals) {
   ++stats_.fresh;
 }
 
-void DirectSolver::factor(int n, const int* row_ptr, const int* cols, const double* vals) {
+void DirectSolver::update(int n, const int* row_ptr, const int* cols, const double* vals) {
   if (!klu_->symbolic) {
     n_ = n;
     row_ptr_.assign(row_ptr, row_ptr + n + 1);
@@ -72,7 +73,7 @@ void DirectSolver::factor(int n, const int* row_ptr, const int* cols, const doub
     klu_->symbolic = KLU2::klu_analyze<double, int>(n, row_ptr_.data(), cols_.data(), &klu_->common);
     if (!klu_->symbolic) throw std::runtime_error("KLU2: symbolic analysis failed");
   } else if (n != n_ || row_ptr[n] != row_ptr_[n]) {
-    throw std::logic_error("DirectSolver::factor: the matrix pattern changed");
+    throw std::logic_error("DirectSolver::update: the matrix pattern changed");
   }
   const size_t nnz = static_cast<size_t>(row_ptr_[n]);
   if (pending_restore_) {  // the pivots the interrupted run was using
@@ -83,7 +84,9 @@ void DirectSolver::factor(int n, const int* row_ptr, const int* cols, const doub
     pending_restore_ = false;
   }
   bool refresh = !klu_->numeric || since_fresh_ >= refresh_every_;
-  if (!refresh) {
+  if (!refresh && lagged_) {
+    ++stats_.kept;
+  } else if (!refresh) {
     const int ok = KLU2::refactor::klu_refactor<double, int>(
         row_ptr_.data(), cols_.data(), const_cast<double*>(vals), klu_->symbolic, klu_->numeric,
         &klu_->common);
@@ -101,7 +104,7 @@ void DirectSolver::factor(int n, const int* row_ptr, const int* cols, const doub
 }
 
 void DirectSolver::solve(double* b) const {
-  if (!klu_->numeric) throw std::logic_error("DirectSolver::solve before factor");
+  if (!klu_->numeric) throw std::logic_error("DirectSolver::solve before update");
   // KLU2 factored the transpose (it read the rows as columns): solve with its transpose.
   KLU2::klu_tsolve<double, int>(klu_->symbolic, klu_->numeric, n_, 1, b, &klu_->common);
 }

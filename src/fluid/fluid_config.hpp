@@ -82,8 +82,9 @@ struct FluidConfig {
 
   std::string solver = "belos";          // belos | klu2
   int direct_refresh_every = 50;         // KLU2: fresh pivots every this many factorisations
+  int direct_lag = 20;                   // KLU2 preconditioner: set-ups one factorisation serves
   std::string krylov = "GMRES";          // Belos solver name
-  std::string preconditioner = "RILUK";  // Ifpack2 name or NONE
+  std::string preconditioner = "RILUK";  // Ifpack2 name, KLU2 or NONE
   Teuchos::ParameterList belos;
   Teuchos::ParameterList ifpack2;
   bool verbose_solver = false;

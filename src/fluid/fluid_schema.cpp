@@ -63,8 +63,10 @@ void fluid_schema(Schema& s) {
   s.text("fluid/solver", "belos", "linear solver: Belos Krylov + Ifpack2, or KLU2 (direct, factored on one rank)",
          {"belos", "klu2"});
   s.text("fluid/krylov", "GMRES", "Belos solver name (GMRES, TFQMR, BICGSTAB, ...)");
-  s.text("fluid/preconditioner", "RILUK", "Ifpack2 preconditioner",
-         {"RILUK", "ILUT", "SCHWARZ", "RELAXATION", "NONE"});
+  s.text("fluid/preconditioner", "RILUK",
+         "Belos' preconditioner: an Ifpack2 one, or KLU2 (a factorisation kept for fluid/direct/lag "
+         "set-ups, factored on one rank)",
+         {"RILUK", "ILUT", "SCHWARZ", "RELAXATION", "KLU2", "NONE"});
   s.free("fluid/belos", "Belos parameter list, passed as is (e.g. Maximum Iterations, Num Blocks)");
   s.free("fluid/ifpack2", "Ifpack2 parameter list, passed as is (e.g. fact: iluk level-of-fill)");
   s.flag("fluid/verbose", false, "print every nonlinear and linear iteration");
@@ -73,6 +75,10 @@ void fluid_schema(Schema& s) {
             "factorisations between fresh pivot choices: the others keep the last pivots "
             "(klu_refactor, 4x cheaper), refreshed at once if rcond falls below 1e-2 of the "
             "fresh one's; 1: fresh pivots every time",
+            1, 1000000);
+  s.integer("fluid/direct/lag", 20,
+            "fluid/preconditioner KLU2: set-ups (time steps, with fluid/nonlinear/"
+            "reuse_factorisation) that one factorisation serves before a fresh one",
             1, 1000000);
 
   s.section("fluid/mesh", "gmsh mesh built on rank 0, or a .msh file");
@@ -236,6 +242,7 @@ FluidConfig config_from_deck(const Deck& deck) {
                      : SubscaleProjection::None;
   c.solver = deck.text("fluid/solver");
   c.direct_refresh_every = deck.integer("fluid/direct/refresh_every");
+  c.direct_lag = deck.integer("fluid/direct/lag");
   c.krylov = deck.text("fluid/krylov");
   c.preconditioner = deck.text("fluid/preconditioner");
   if (deck.has("fluid/belos")) c.belos = deck.list("fluid/belos");

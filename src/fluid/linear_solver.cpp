@@ -9,6 +9,7 @@
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <Teuchos_Time.hpp>
 #include <algorithm>
+#include <functional>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -23,7 +24,8 @@ using problem_t = Belos::LinearProblem<scalar_t, mv_t, op_t>;
 struct LinearSolver::Impl {
   FluidConfig cfg;
   Teuchos::RCP<crs_t> A;
-  Teuchos::RCP<prec_t> prec;
+  Teuchos::RCP<prec_t> prec;          // Ifpack2
+  Teuchos::RCP<op_t> direct_prec;     // KLU2 preconditioning Belos (DirectPreconditioner)
   Teuchos::RCP<belos_t> krylov;
   Teuchos::RCP<Teuchos::ParameterList> belos_params;
   std::unique_ptr<DirectSolver> direct;  // KLU2: the rank that factors (0) only
@@ -38,15 +40,46 @@ struct LinearSolver::Impl {
   Teuchos::RCP<crs_t> A_self;
   bool initialized = false;
   double setup_seconds = 0;
+
+  bool uses_direct() const { return cfg.solver == "klu2" || cfg.preconditioner == "KLU2"; }
+  void factor();                                 // gathers A on rank 0 if needed, updates KLU2
+  void direct_solve(const mv_t& b, mv_t& x) const;  // x = (KLU2's factored matrix)^-1 b
 };
+
+namespace {
+// The last KLU2 factorisation as Belos' right preconditioner; it lags the matrix by the
+// set-ups since it was made, and GMRES makes up the difference.
+class DirectPreconditioner : public op_t {
+ public:
+  using solve_t = std::function<void(const mv_t&, mv_t&)>;
+  DirectPreconditioner(Teuchos::RCP<const crs_t> A, solve_t solve) : A_(A), solve_(std::move(solve)) {}
+  Teuchos::RCP<const map_t> getDomainMap() const override { return A_->getDomainMap(); }
+  Teuchos::RCP<const map_t> getRangeMap() const override { return A_->getRangeMap(); }
+  void apply(const mv_t& X, mv_t& Y, Teuchos::ETransp mode, scalar_t alpha,
+             scalar_t beta) const override {
+    if (mode != Teuchos::NO_TRANS) throw std::logic_error("DirectPreconditioner: no transpose");
+    mv_t Z(X.getMap(), 1);
+    for (size_t j = 0; j < X.getNumVectors(); ++j) {
+      solve_(*X.getVector(j), Z);
+      Y.getVectorNonConst(j)->update(alpha, Z, beta);
+    }
+  }
+
+ private:
+  Teuchos::RCP<const crs_t> A_;
+  solve_t solve_;
+};
+}  // namespace
 
 LinearSolver::LinearSolver(const FluidConfig& cfg, Teuchos::RCP<crs_t> A) : impl_(new Impl) {
   impl_->cfg = cfg;
   impl_->A = A;
-  if (cfg.solver == "klu2") {
-    if (A->getComm()->getRank() == 0) impl_->direct.reset(new DirectSolver(cfg.direct_refresh_every));
-    return;
+  if (impl_->uses_direct() && A->getComm()->getRank() == 0) {
+    const bool lagged = cfg.solver != "klu2";
+    impl_->direct.reset(
+        new DirectSolver(lagged ? cfg.direct_lag : cfg.direct_refresh_every, lagged));
   }
+  if (cfg.solver == "klu2") return;
   if (cfg.solver != "belos") throw std::runtime_error("fluid/solver: unknown '" + cfg.solver + "'");
   auto bp = Teuchos::rcp(new Teuchos::ParameterList(cfg.belos));
   bp->get("Maximum Iterations", 1000);
@@ -59,6 +92,11 @@ LinearSolver::LinearSolver(const FluidConfig& cfg, Teuchos::RCP<crs_t> A) : impl
   impl_->belos_params = bp;
   Belos::SolverFactory<scalar_t, mv_t, op_t> factory;
   impl_->krylov = factory.create(cfg.krylov, bp);
+  if (cfg.preconditioner == "KLU2") {
+    const Impl* I = impl_.get();
+    impl_->direct_prec = Teuchos::rcp(
+        new DirectPreconditioner(A, [I](const mv_t& b, mv_t& x) { I->direct_solve(b, x); }));
+  }
 }
 
 LinearSolver::~LinearSolver() = default;
@@ -66,69 +104,85 @@ LinearSolver::~LinearSolver() = default;
 DirectSolver* LinearSolver::direct() { return impl_->direct.get(); }
 const DirectSolver* LinearSolver::direct() const { return impl_->direct.get(); }
 
+void LinearSolver::Impl::factor() {
+  Teuchos::RCP<crs_t> M = A;
+  if (A->getComm()->getSize() > 1) {
+    if (root_map.is_null()) {
+      const auto n = A->getRowMap()->getGlobalNumElements();
+      const size_t mine = A->getComm()->getRank() == 0 ? n : 0;
+      root_map = Teuchos::rcp(new map_t(n, mine, 0, A->getComm()));
+      to_root = Teuchos::rcp(new import_t(A->getRowMap(), root_map));
+    }
+    A_root =
+        Tpetra::importAndFillCompleteCrsMatrix<crs_t>(A, *to_root, root_map, root_map);
+    if (A->getComm()->getRank() != 0) return;
+    // Rank 0 alone factors a copy on MPI_COMM_SELF, columns renumbered by global id.
+    const auto n = root_map->getGlobalNumElements();
+    if (self_map.is_null()) {
+      auto self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
+      self_map = Teuchos::rcp(new map_t(n, 0, self));
+    }
+    auto lm = A_root->getLocalMatrixHost();
+    auto colmap = A_root->getColMap();
+    using rows_t = typename crs_t::local_graph_device_type::row_map_type::non_const_type;
+    using cols_t = typename crs_t::local_graph_device_type::entries_type::non_const_type;
+    using vals_t = typename crs_t::local_matrix_device_type::values_type::non_const_type;
+    rows_t rows("fluid::self_rows", lm.graph.row_map.extent(0));
+    cols_t cols("fluid::self_cols", lm.graph.entries.extent(0));
+    vals_t vals("fluid::self_vals", lm.values.extent(0));
+    auto hr = Kokkos::create_mirror_view(rows);
+    auto hc = Kokkos::create_mirror_view(cols);
+    auto hv = Kokkos::create_mirror_view(vals);
+    for (size_t i = 0; i < hr.extent(0); ++i) hr(i) = lm.graph.row_map(i);
+    for (size_t k = 0; k < hc.extent(0); ++k) {
+      hc(k) = static_cast<lo_t>(colmap->getGlobalElement(lm.graph.entries(k)));
+      hv(k) = lm.values(k);
+    }
+    // Sort each row by column (KLU2 expects sorted rows).
+    for (size_t i = 0; i + 1 < hr.extent(0); ++i) {
+      std::vector<std::pair<lo_t, double>> row;
+      for (size_t k = hr(i); k < hr(i + 1); ++k) row.emplace_back(hc(k), hv(k));
+      std::sort(row.begin(), row.end());
+      for (size_t k = hr(i), j = 0; k < hr(i + 1); ++k, ++j) {
+        hc(k) = row[j].first;
+        hv(k) = row[j].second;
+      }
+    }
+    Kokkos::deep_copy(rows, hr);
+    Kokkos::deep_copy(cols, hc);
+    Kokkos::deep_copy(vals, hv);
+    A_self = Teuchos::rcp(new crs_t(self_map, self_map, rows, cols, vals));
+    A_self->fillComplete(self_map, self_map);
+    M = A_self;
+  }
+  auto lm = M->getLocalMatrixHost();
+  const int n = static_cast<int>(lm.numRows());
+  if (direct_rows.empty())
+    direct_rows.assign(lm.graph.row_map.data(), lm.graph.row_map.data() + n + 1);
+  direct->update(n, direct_rows.data(), lm.graph.entries.data(), lm.values.data());
+}
+
+void LinearSolver::Impl::direct_solve(const mv_t& b, mv_t& x) const {
+  if (root_map.is_null()) {
+    x.assign(b);
+    auto hx = x.getLocalViewHost(Tpetra::Access::ReadWrite);
+    direct->solve(hx.data());
+  } else {
+    mv_t Xr(root_map, 1);
+    Xr.doImport(b, *to_root, Tpetra::INSERT);
+    if (A->getComm()->getRank() == 0) {
+      auto hx = Xr.getLocalViewHost(Tpetra::Access::ReadWrite);
+      direct->solve(hx.data());
+    }
+    x.doExport(Xr, *to_root, Tpetra::INSERT);
+  }
+}
+
 void LinearSolver::update() {
   Teuchos::Time timer("setup", true);
   auto& I = *impl_;
-  if (I.cfg.solver == "klu2") {
-    Teuchos::RCP<crs_t> M = I.A;
-    if (I.A->getComm()->getSize() > 1) {
-      if (I.root_map.is_null()) {
-        const auto n = I.A->getRowMap()->getGlobalNumElements();
-        const size_t mine = I.A->getComm()->getRank() == 0 ? n : 0;
-        I.root_map = Teuchos::rcp(new map_t(n, mine, 0, I.A->getComm()));
-        I.to_root = Teuchos::rcp(new import_t(I.A->getRowMap(), I.root_map));
-      }
-      I.A_root =
-          Tpetra::importAndFillCompleteCrsMatrix<crs_t>(I.A, *I.to_root, I.root_map, I.root_map);
-      if (I.A->getComm()->getRank() != 0) {
-        timer.stop();
-        I.setup_seconds = timer.totalElapsedTime();
-        return;
-      }
-      // Rank 0 alone factors a copy on MPI_COMM_SELF, columns renumbered by global id.
-      const auto n = I.root_map->getGlobalNumElements();
-      if (I.self_map.is_null()) {
-        auto self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
-        I.self_map = Teuchos::rcp(new map_t(n, 0, self));
-      }
-      auto lm = I.A_root->getLocalMatrixHost();
-      auto colmap = I.A_root->getColMap();
-      using rows_t = typename crs_t::local_graph_device_type::row_map_type::non_const_type;
-      using cols_t = typename crs_t::local_graph_device_type::entries_type::non_const_type;
-      using vals_t = typename crs_t::local_matrix_device_type::values_type::non_const_type;
-      rows_t rows("fluid::self_rows", lm.graph.row_map.extent(0));
-      cols_t cols("fluid::self_cols", lm.graph.entries.extent(0));
-      vals_t vals("fluid::self_vals", lm.values.extent(0));
-      auto hr = Kokkos::create_mirror_view(rows);
-      auto hc = Kokkos::create_mirror_view(cols);
-      auto hv = Kokkos::create_mirror_view(vals);
-      for (size_t i = 0; i < hr.extent(0); ++i) hr(i) = lm.graph.row_map(i);
-      for (size_t k = 0; k < hc.extent(0); ++k) {
-        hc(k) = static_cast<lo_t>(colmap->getGlobalElement(lm.graph.entries(k)));
-        hv(k) = lm.values(k);
-      }
-      // Sort each row by column (KLU2 expects sorted rows).
-      for (size_t i = 0; i + 1 < hr.extent(0); ++i) {
-        std::vector<std::pair<lo_t, double>> row;
-        for (size_t k = hr(i); k < hr(i + 1); ++k) row.emplace_back(hc(k), hv(k));
-        std::sort(row.begin(), row.end());
-        for (size_t k = hr(i), j = 0; k < hr(i + 1); ++k, ++j) {
-          hc(k) = row[j].first;
-          hv(k) = row[j].second;
-        }
-      }
-      Kokkos::deep_copy(rows, hr);
-      Kokkos::deep_copy(cols, hc);
-      Kokkos::deep_copy(vals, hv);
-      I.A_self = Teuchos::rcp(new crs_t(I.self_map, I.self_map, rows, cols, vals));
-      I.A_self->fillComplete(I.self_map, I.self_map);
-      M = I.A_self;
-    }
-    auto lm = M->getLocalMatrixHost();
-    const int n = static_cast<int>(lm.numRows());
-    if (I.direct_rows.empty())
-      I.direct_rows.assign(lm.graph.row_map.data(), lm.graph.row_map.data() + n + 1);
-    I.direct->factor(n, I.direct_rows.data(), lm.graph.entries.data(), lm.values.data());
+  if (I.uses_direct()) {
+    I.factor();
   } else if (I.cfg.preconditioner != "NONE" && I.cfg.preconditioner != "none") {
     if (I.prec.is_null()) {
       Teuchos::RCP<const row_t> rowA = I.A;
@@ -164,19 +218,7 @@ SolveStats LinearSolver::solve(const mv_t& b, mv_t& x) {
   auto X = Teuchos::rcpFromRef(x);
   auto B = Teuchos::rcpFromRef(b);
   if (I.cfg.solver == "klu2") {
-    if (I.root_map.is_null()) {
-      x.assign(b);
-      auto hx = x.getLocalViewHost(Tpetra::Access::ReadWrite);
-      I.direct->solve(hx.data());
-    } else {
-      mv_t Xr(I.root_map, 1);
-      Xr.doImport(b, *I.to_root, Tpetra::INSERT);
-      if (I.A->getComm()->getRank() == 0) {
-        auto hx = Xr.getLocalViewHost(Tpetra::Access::ReadWrite);
-        I.direct->solve(hx.data());
-      }
-      x.doExport(Xr, *I.to_root, Tpetra::INSERT);
-    }
+    I.direct_solve(b, x);
     st.iterations = 1;
     // Relative residual of the direct solve, reported like Belos' achieved tolerance.
     mv_t r(b.getMap(), 1);
@@ -189,6 +231,7 @@ SolveStats LinearSolver::solve(const mv_t& b, mv_t& x) {
   } else {
     auto problem = Teuchos::rcp(new problem_t(I.A, X, B));
     if (!I.prec.is_null()) problem->setRightPrec(I.prec);
+    if (!I.direct_prec.is_null()) problem->setRightPrec(I.direct_prec);
     problem->setProblem();
     I.krylov->setProblem(problem);
     Belos::ReturnType rc = I.krylov->solve();

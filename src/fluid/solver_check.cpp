@@ -106,7 +106,10 @@ void check_fluid(const Deck& deck) {
   } catch (const std::exception& e) {
     bad(culprit("fluid/belos", cfg.belos, belos), "Belos " + cfg.krylov + " rejects it: " + reason(e.what()));
   }
-  if (cfg.preconditioner == "NONE") return;
+  if (cfg.preconditioner == "NONE" || cfg.preconditioner == "KLU2") {
+    if (deck.has("fluid/ifpack2")) bad("fluid/ifpack2", "is for Ifpack2 preconditioners, not " + cfg.preconditioner);
+    return;
+  }
   // Values (an unknown inner preconditioner, relaxation type): set up on a 2 x 2 identity.
   using row_t = Tpetra::RowMatrix<scalar_t, lo_t, go_t, fnode_t>;
   auto comm = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));

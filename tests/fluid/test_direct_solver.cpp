@@ -62,7 +62,7 @@ double relative_residual(const Crs& a, const std::vector<double>& x, const std::
 }
 
 std::vector<double> solve(DirectSolver& s, const Crs& a) {
-  s.factor(a.n, a.rows.data(), a.cols.data(), a.vals.data());
+  s.update(a.n, a.rows.data(), a.cols.data(), a.vals.data());
   std::vector<double> x = rhs(a.n);
   s.solve(x.data());
   return x;
@@ -77,7 +77,7 @@ bool same_bits(const std::vector<double>& x, const std::vector<double>& y) {
 // 25 factorisations, fresh pivots every 10: calls 1, 11 and 21 choose them, the other 22
 // keep them, and every solve is as accurate as a direct solve should be.
 TEST(DirectSolver, KeptPivotsSolveToRoundOffAndRefreshOnSchedule) {
-  DirectSolver s(10);
+  DirectSolver s(10, false);
   for (int k = 0; k < 25; ++k) {
     const Crs a = tridiagonal(60, k, [k](int i) { return 2.5 + 0.5 * std::sin(i * k); });
     EXPECT_LT(relative_residual(a, solve(s, a), rhs(a.n)), 1e-14) << "factorisation " << k;
@@ -92,7 +92,7 @@ TEST(DirectSolver, KeptPivotsSolveToRoundOffAndRefreshOnSchedule) {
 // rows as columns, so the tiny diagonal of row 0 makes it pivot on entry (0, 1).
 TEST(DirectSolver, StalePivotsThatWouldLoseAccuracyAreChosenAgain) {
   for (double tiny : {1e-10, 0.0}) {
-    DirectSolver s(1000);
+    DirectSolver s(1000, false);
     Crs a0 = tridiagonal(40, 0, [](int i) { return i == 0 ? 1e-6 : 3.0; });
     EXPECT_LT(relative_residual(a0, solve(s, a0), rhs(a0.n)), 1e-14);
     Crs a1 = tridiagonal(40, 1, [](int) { return 3.0; });
@@ -112,7 +112,7 @@ TEST(DirectSolver, RestoredPivotsContinueBitForBit) {
     return tridiagonal(50, k, [k](int i) { return k == 0 && i % 3 == 0 ? 1e-5 : 2.0 + 0.1 * i; });
   };
   const int stop = 4, steps = 9;
-  DirectSolver whole(6);
+  DirectSolver whole(6, false);
   std::vector<std::vector<double>> x(steps);
   std::vector<double> pivots;
   int age = 0;
@@ -126,7 +126,7 @@ TEST(DirectSolver, RestoredPivotsContinueBitForBit) {
   }
   ASSERT_EQ(whole.stats().fresh, 2);  // steps 0 and 6
   ASSERT_EQ(age, stop);
-  DirectSolver resumed(6), control(6);
+  DirectSolver resumed(6, false), control(6, false);
   resumed.restore(pivots, age);
   for (int k = stop; k < steps; ++k) {
     EXPECT_TRUE(same_bits(solve(resumed, matrix(k)), x[k])) << "step " << k;

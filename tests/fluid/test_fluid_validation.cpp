@@ -195,6 +195,27 @@ TEST(FluidValidation, SemiImplicitDragStepIsExact) {
   EXPECT_LT(err, 1e-10 * v);
 }
 
+namespace {
+// The impulsively started Re = 100 cavity (16 x 16), Newton to 1e-10: the nonlinear steps.
+FluidConfig cavity_from_rest() {
+  FluidConfig c = cases::cavity(16, 100.0);
+  c.steady = false;
+  c.nl_rtol = 1e-10;
+  return c;
+}
+
+// Two solutions agree to 1e-7 of the lid speed (the Newton tolerance), and the lid moves.
+void expect_same_flow(const std::vector<double>& a, const std::vector<double>& b) {
+  double du = 0, umax = 0;
+  for (size_t i = 0; i < a.size(); i += 3) {
+    du = std::max({du, std::abs(a[i] - b[i]), std::abs(a[i + 1] - b[i + 1])});
+    umax = std::max(umax, std::hypot(a[i], a[i + 1]));
+  }
+  EXPECT_GT(umax, 0.5);  // the lid moves at 1
+  EXPECT_LT(du, 1e-7 * umax);
+}
+}  // namespace
+
 // A time step's first factorisation serving its later Newton iterations
 // (fluid/nonlinear/reuse_factorisation): one set-up per step instead of one per iteration,
 // every step converged, and the flow the same to the Newton tolerance. Unsteady Re = 100
@@ -202,9 +223,7 @@ TEST(FluidValidation, SemiImplicitDragStepIsExact) {
 TEST(FluidValidation, ReusedFactorisationGivesTheSameFlow) {
   std::vector<double> u[2];
   for (int reuse = 0; reuse < 2; ++reuse) {
-    FluidConfig c = cases::cavity(16, 100.0);
-    c.steady = false;
-    c.nl_rtol = 1e-10;
+    FluidConfig c = cavity_from_rest();
     c.reuse_factorisation = reuse == 1;
     FluidSolver s(c, MPI_COMM_WORLD);
     for (int k = 0; k < 5; ++k) {
@@ -216,11 +235,39 @@ TEST(FluidValidation, ReusedFactorisationGivesTheSameFlow) {
     }
     u[reuse] = s.gather_solution();
   }
-  double du = 0, umax = 0;
-  for (size_t i = 0; i < u[0].size(); i += 3) {
-    du = std::max({du, std::abs(u[0][i] - u[1][i]), std::abs(u[0][i + 1] - u[1][i + 1])});
-    umax = std::max(umax, std::hypot(u[0][i], u[0][i + 1]));
+  expect_same_flow(u[0], u[1]);
+}
+
+// Belos preconditioned by a KLU2 factorisation kept for 3 set-ups (fluid/preconditioner
+// KLU2, fluid/direct/lag): the same flow as the exact direct solve to the Newton
+// tolerance, every step converged, fresh factorisations at steps 1, 4, 7 and 10 only, and
+// GMRES doing real work on the steps that use an older factorisation. The impulsively
+// started Re = 100 cavity, 10 steps of 0.05.
+TEST(FluidValidation, LaggedDirectPreconditionerGivesTheSameFlow) {
+  std::vector<double> u[2];
+  for (int lagged = 0; lagged < 2; ++lagged) {
+    FluidConfig c = cavity_from_rest();
+    if (lagged) {
+      c.solver = "belos";
+      c.preconditioner = "KLU2";
+      c.direct_lag = 3;
+    }
+    FluidSolver s(c, MPI_COMM_WORLD);
+    int newton = 0, linear = 0;
+    for (int k = 0; k < 10; ++k) {
+      auto st = s.step(0.05);
+      ASSERT_TRUE(st.converged) << "lagged " << lagged << " step " << k;
+      newton += st.iterations;
+      linear += st.linear_iterations;
+    }
+    if (lagged) {
+      EXPECT_GT(linear, 2 * newton);  // one GMRES iteration each would mean an exact preconditioner
+      if (const auto* d = s.direct_stats()) {  // the rank that factors
+        EXPECT_EQ(d->fresh, 4);
+        EXPECT_EQ(d->kept, 6);
+      }
+    }
+    u[lagged] = s.gather_solution();
   }
-  EXPECT_GT(umax, 0.5);  // the lid moves at 1
-  EXPECT_LT(du, 1e-7 * umax);
+  expect_same_flow(u[0], u[1]);
 }
