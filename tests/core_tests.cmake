@@ -134,6 +134,10 @@ talus_script_test(restart_immersed_two_grain_steps restart.cmake DEFS DECK=${TAL
 # values it was made from (fluid/pivot_values), not from the matrix at the restart.
 talus_script_test(restart_immersed_lagged_lu restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_immersed.yaml FLUID=1
                   "SETS=fluid/solver=belos|fluid/preconditioner=KLU2|fluid/direct/lag=7" LABELS regression coupling)
+# ... and on 2 ranks (the preconditioner factored on rank 0, applied by all).
+talus_script_test(restart_immersed_lagged_lu_two_ranks restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_immersed.yaml FLUID=1
+                  "SETS=fluid/solver=belos|fluid/preconditioner=KLU2|fluid/direct/lag=7"
+                  "MPIRUN=${talus_mpirun_arg}" NP=2 LABELS regression coupling mpi)
 # ... on 2 ranks (the fluid distributed: gathered to rank 0 for the checkpoint, each rank
 # takes its slice back by node id).
 talus_script_test(restart_immersed_two_ranks restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_immersed.yaml FLUID=1

@@ -23,8 +23,8 @@ talus:
     # (docs/coupling.md "Fluid step"); the reduced-scale decks take one per 5.
     dt: 2.0e-4
     # Belos preconditioned by a KLU2 factorisation kept for 20 time steps (fluid/direct/lag):
-    # on the 1,781-node reduced-scale a = 4 tank 0.66x the step of the direct solve with
-    # kept pivots and 0.32x that of Belos + RILUK(1), 3 GMRES iterations a solve
+    # on the 1,781-node reduced-scale a = 4 tank 0.58x the step of the direct solve with
+    # kept pivots and 0.24x that of Belos + RILUK(1), 3 GMRES iterations a solve
     # (docs/coupling.md "Fluid cost at scale").
     solver: belos
     preconditioner: KLU2

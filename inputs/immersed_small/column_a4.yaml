@@ -16,7 +16,11 @@ talus:
     # One fluid step per grain step: one per 5 (the a <= 1 decks) blew up 0.07 s after the
     # release of this column, seed 1 (docs/coupling.md "Fluid step").
     dt: 2.0e-4
-    solver: klu2
+    # Belos preconditioned by a KLU2 factorisation kept for 20 steps (fluid/direct/lag): on
+    # this 1,781-node tank 0.30x the step of a fresh KLU2 factorisation every step (the
+    # solver of the runs in docs/sweep.md) and 0.24x that of Belos + RILUK(1).
+    solver: belos
+    preconditioner: KLU2
     nonlinear:
       tol: 1.0e-6
       max_iterations: 10

@@ -186,6 +186,7 @@ void ImmersedFluid::summarise(Summary& s, double collapse_seconds) {
   if (const auto* d = solver_->direct_stats()) {  // this segment's, like the timers
     s.set("fluid.klu_fresh", double(d->fresh));
     s.set("fluid.klu_refactors", double(d->refactors));
+    s.set("fluid.klu_kept", double(d->kept));
   }
   s.set("fluid.exchange_seconds", exchange_seconds_);
   s.set("fluid.solve_seconds", solve_seconds_);

@@ -3,6 +3,7 @@
 #include "fluid/direct_solver.hpp"
 
 #include <Amesos2_KLU2_FunctionMap.hpp>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -35,8 +36,9 @@ struct DirectSolver::Klu {
 };
 
 DirectSolver::DirectSolver(int refresh_every, bool lagged)
-    : klu_(new Klu), refresh_every_(refresh_every), lagged_(lagged) {
+    : klu_(nullptr), refresh_every_(refresh_every), lagged_(lagged) {
   if (refresh_every_ < 1) throw std::invalid_argument("DirectSolver: refresh_every < 1");
+  klu_ = new Klu;
   KLU2::klu_defaults<double, int>(&klu_->common);
 }
 
@@ -49,7 +51,8 @@ DirectSolver::~DirectSolver() {
 void DirectSolver::restore(std::vector<double> pivot_values, int since_fresh) {
   pivot_values_ = std::move(pivot_values);
   since_fresh_ = since_fresh;
-  pending_restore_ = !pivot_values_.empty();
+  // Due for fresh pivots anyway: nothing to rebuild.
+  pending_restore_ = !pivot_values_.empty() && since_fresh_ < refresh_every_;
 }
 
 void DirectSolver::fresh(const double* vals) {
@@ -67,6 +70,8 @@ void DirectSolver::fresh(const double* vals) {
 
 void DirectSolver::update(int n, const int* row_ptr, const int* cols, const double* vals) {
   if (!klu_->symbolic) {
+    if (static_cast<long long>(row_ptr[n]) > std::numeric_limits<int>::max())
+      throw std::runtime_error("KLU2: more than 2^31 matrix entries");
     n_ = n;
     row_ptr_.assign(row_ptr, row_ptr + n + 1);
     cols_.assign(cols, cols + row_ptr[n]);

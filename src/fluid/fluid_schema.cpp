@@ -42,8 +42,8 @@ void fluid_schema(Schema& s) {
         inf);
   s.integer("fluid/nonlinear/max_iterations", 30, "iteration limit per step", 1, 10000);
   s.flag("fluid/nonlinear/reuse_factorisation", true,
-         "time steps: the step's first factorisation (KLU2) or preconditioner (Belos) serves its later "
-         "iterations (a chord iteration with KLU2); each step still starts from a fresh one");
+         "time steps: the step's first Jacobian and its factorisation (KLU2) or preconditioner (Belos) "
+         "serve its later iterations (a chord iteration); each step still starts from a fresh one");
   s.num("fluid/nonlinear/pseudo_dt", 0.0,
         "steady solves: first pseudo-time step of pseudo-transient continuation (0: plain Newton)",
         0.0, inf);

@@ -527,9 +527,10 @@ NonlinearStats FluidSolver::nonlinear_solve(double inv_dt, bool steady) {
     double pi_norm = 0.0;
     const double dpi = oss ? update_projection(inv_dt, &pi_norm) : 0.0;
     // A time step's Jacobian changes little between its iterations: with reuse its first
-    // factorisation serves them all (a chord iteration with KLU2, an older preconditioner
-    // with Belos), so the later iterations assemble the residual alone. Every step starts
-    // from a fresh Jacobian.
+    // Jacobian, with its factorisation or preconditioner, serves them all (a chord
+    // iteration, for KLU2 and Belos alike), so the later iterations assemble the residual
+    // alone: the same Newton counts on the collapses measured, 0.72x the step with Belos
+    // (docs/coupling.md). Every step starts from a fresh Jacobian.
     const bool new_jacobian = it == 0 || steady || !cfg_.reuse_factorisation;
     assemble_system(inv_dt, inv_pseudo, new_jacobian);
     const double r = residual_norm();

@@ -163,6 +163,8 @@ void LinearSolver::Impl::factor() {
 }
 
 void LinearSolver::Impl::direct_solve(const mv_t& b, mv_t& x) const {
+  if (root_map.is_null() != (A->getComm()->getSize() == 1))
+    throw std::logic_error("LinearSolver: KLU2 solve before the first set-up");
   if (root_map.is_null()) {
     x.assign(b);
     auto hx = x.getLocalViewHost(Tpetra::Access::ReadWrite);

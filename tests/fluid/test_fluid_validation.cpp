@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <mpi.h>
 
 #include "scenes/fluid_case.hpp"
 #include "fluid_cases.hpp"
@@ -218,24 +219,29 @@ void expect_same_flow(const std::vector<double>& a, const std::vector<double>& b
 
 // A time step's first factorisation serving its later Newton iterations
 // (fluid/nonlinear/reuse_factorisation): one set-up per step instead of one per iteration,
-// every step converged, and the flow the same to the Newton tolerance. Unsteady Re = 100
-// cavity from rest, 5 steps of 0.05 (the lid's impulsive start: the nonlinear steps).
+// every step converged, and the flow the same to the Newton tolerance, with KLU2 and with
+// Belos (both then iterate with the step's first Jacobian). Unsteady Re = 100 cavity from
+// rest, 5 steps of 0.05 (the lid's impulsive start: the nonlinear steps).
 TEST(FluidValidation, ReusedFactorisationGivesTheSameFlow) {
-  std::vector<double> u[2];
-  for (int reuse = 0; reuse < 2; ++reuse) {
-    FluidConfig c = cavity_from_rest();
-    c.reuse_factorisation = reuse == 1;
-    FluidSolver s(c, MPI_COMM_WORLD);
-    for (int k = 0; k < 5; ++k) {
-      auto st = s.step(0.05);
-      ASSERT_TRUE(st.converged) << "reuse " << reuse << " step " << k;
-      EXPECT_GE(st.iterations, 2);
-      if (reuse) EXPECT_EQ(st.setups, 1);
-      else EXPECT_EQ(st.setups, st.iterations);
+  for (const char* solver : {"klu2", "belos"}) {
+    SCOPED_TRACE(solver);
+    std::vector<double> u[2];
+    for (int reuse = 0; reuse < 2; ++reuse) {
+      FluidConfig c = cavity_from_rest();
+      c.solver = solver;
+      c.reuse_factorisation = reuse == 1;
+      FluidSolver s(c, MPI_COMM_WORLD);
+      for (int k = 0; k < 5; ++k) {
+        auto st = s.step(0.05);
+        ASSERT_TRUE(st.converged) << "reuse " << reuse << " step " << k;
+        EXPECT_GE(st.iterations, 2);
+        if (reuse) EXPECT_EQ(st.setups, 1);
+        else EXPECT_EQ(st.setups, st.iterations);
+      }
+      u[reuse] = s.gather_solution();
     }
-    u[reuse] = s.gather_solution();
+    expect_same_flow(u[0], u[1]);
   }
-  expect_same_flow(u[0], u[1]);
 }
 
 // Belos preconditioned by a KLU2 factorisation kept for 3 set-ups (fluid/preconditioner
@@ -262,7 +268,11 @@ TEST(FluidValidation, LaggedDirectPreconditionerGivesTheSameFlow) {
     }
     if (lagged) {
       EXPECT_GT(linear, 2 * newton);  // one GMRES iteration each would mean an exact preconditioner
-      if (const auto* d = s.direct_stats()) {  // the rank that factors
+      int rank = 0;
+      MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+      const auto* d = s.direct_stats();
+      ASSERT_EQ(d != nullptr, rank == 0);  // rank 0 factors
+      if (d) {
         EXPECT_EQ(d->fresh, 4);
         EXPECT_EQ(d->kept, 6);
       }
