@@ -142,3 +142,9 @@ talus_script_test(restart_immersed_lagged_lu_two_ranks restart.cmake DEFS DECK=$
 # takes its slice back by node id).
 talus_script_test(restart_immersed_two_ranks restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_immersed.yaml FLUID=1
                   "MPIRUN=${talus_mpirun_arg}" NP=2 LABELS regression coupling mpi)
+# A settling stage stopped by column/settle_max_time while the packing still moves (here the
+# deposit, cut 0.1 s after the lattice was released) warns that the sample is not at rest.
+talus_deck_test(sample_stage_not_at_rest_warns DECK ${TALUS_DECKS_OK}/tiny_column.yaml EXPECT_RC 0
+                REGEX "warning: deposit reached column/settle_max_time [(]0.1 s[)] still moving: E_k/[(]M g d[)] = [0-9.e+-]+ [(]at rest below column/settle_ke"
+                LABELS regression ARGS run @DECK@ --out @OUT@ --set column/settle_max_time=0.1 --set column/max_time=0.01
+                --set column/reuse_sample=false --set run/snapshot_every=0)

@@ -56,14 +56,27 @@ double collapse_limit(const ColumnRun& run) {
 
 // --- entry and exit actions
 
-// What a settling stage cost, in the log.
+// A stage stopped by its time limit this far above rest is still moving, not jittering
+// (the solver's jitter keeps a paper-scale packing at 1e-4 to 5e-4, docs/numerics.md).
+constexpr double kStillMoving = 1e-2;
+
+// What a settling stage cost, in the log; a warning if it ended on its time limit while the
+// packing was still moving (the sample would be released before it came to rest).
 void report_settled(const ColumnRun& run) {
   const Simulation& sim = run.sim;
+  const double ke = relative_ke(sim.engine, run.col.d);
   std::ostringstream os;
-  os << sim.stage_name << " ended at t = " << sim.time << " s, E_k/(M g d) = " << relative_ke(sim.engine, run.col.d)
+  os << sim.stage_name << " ended at t = " << sim.time << " s, E_k/(M g d) = " << ke
      << " (" << sim.step - run.steps0 << " steps, " << sim.total_steps_solved - run.solves0 << " sub-steps, "
      << sim.total_iterations - run.iterations0 << " iterations, " << sim.stepping_seconds - run.wall0 << " s)";
   sim.out.log(os.str());
+  if (ke >= kStillMoving && sim.time >= settle_limit(run) - 0.5 * sim.dt) {
+    std::ostringstream w;
+    w << "warning: " << sim.stage_name << " reached column/settle_max_time (" << sim.deck.num("column/settle_max_time")
+      << " s) still moving: E_k/(M g d) = " << ke << " (at rest below column/settle_ke = "
+      << sim.deck.num("column/settle_ke") << "); the sample is not at rest: raise column/settle_max_time";
+    sim.out.log(w.str());
+  }
 }
 
 void enter_deposit(ColumnRun& run, bool) {
