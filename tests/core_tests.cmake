@@ -86,6 +86,11 @@ talus_deck_run(sample_porosity_random ${TALUS_DECKS_OK}/wide_column.yaml
 talus_deck_run(sample_porosity_oriented ${TALUS_DECKS_OK}/wide_column.yaml
                SETS column/max_time=0.001 column/orientation=oriented column/theta0=0
                CHECKS sample.porosity:0.190:0.224 LABELS physics)
+# The same with the damped preparation of the tall paper-scale decks (column/preparation_damping
+# 10/s): the sample stays in the paper's band.
+talus_deck_run(sample_porosity_random_damped ${TALUS_DECKS_OK}/wide_column.yaml
+               SETS column/max_time=0.001 column/preparation_damping=10
+               CHECKS sample.porosity:0.223:0.251 LABELS physics)
 
 # The theta0 = 0 brick-wall column barely collapses; the random one does.
 talus_script_test(brick_wall_barely_collapses brick_wall.cmake DEFS DECK=${TALUS_DECKS_OK}/wide_column.yaml

@@ -10,6 +10,10 @@ talus:
   nscd:
     dt: 2.0e-4
   column:
+    # Damped preparation (docs/numerics.md): a frictionless packing this tall rings under the
+    # warm-started solve and is never at rest undamped (the a = 2-height proxy: E_k/(M g d)
+    # 0.022 and 0.22 at the end of its deposit and frozen settling; with 10/s, 5e-6 and 4e-6).
+    preparation_damping: 10.0
     # The sample is made at the dry decks' step (nscd/dt 1e-4), so a dry and an immersed run
     # of one seed start from the identical column (the sample key holds the preparation's step).
     preparation_dt: 1.0e-4

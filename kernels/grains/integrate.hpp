@@ -58,6 +58,22 @@ inline void free_velocity(const Bodies& b, double gx, double gy, double dt) {
   });
 }
 
+// Preparation damping: v+ and omega+ of every body pressed by a contact (R_n > 0) scaled
+// by s < 1 after the solve (start, list: the solve's incidence). Both bodies of a pressed
+// contact are scaled, so its relative velocity is s times the solved one and still
+// satisfies Signorini and Coulomb; grains falling free, or only near others (inside the
+// alert distance), are not slowed.
+inline void damp_pressed(const Bodies& b, const Contacts& c, const int_v& start, const int_v& list, double s) {
+  auto v = b.v;
+  auto R = c.impulse;
+  Kokkos::parallel_for("Integrate::damp_pressed", range_t(0, b.n), KOKKOS_LAMBDA(int k) {
+    bool pressed = false;
+    for (int i = start(k); i < start(k + 1); ++i) pressed = pressed || R(list(i), 0) > 0;
+    if (!pressed) return;
+    for (int j = 0; j < 3; ++j) v(k, j) *= s;
+  });
+}
+
 // x += dt v+, theta += dt omega+ (the end-of-step velocity of the contact solve).
 inline void update_positions(const Bodies& b, double dt) {
   auto q = b.q, v = b.v;

@@ -6,11 +6,13 @@
 #include <BelosSolverFactory.hpp>
 #include <BelosTpetraAdapter.hpp>
 #include <Ifpack2_Factory.hpp>
+#include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <Teuchos_Time.hpp>
 #include <algorithm>
 #include <functional>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -43,6 +45,8 @@ struct LinearSolver::Impl {
 
   bool uses_direct() const { return cfg.solver == "klu2" || cfg.preconditioner == "KLU2"; }
   void factor();                                 // gathers A on rank 0 if needed, updates KLU2
+  void factor_root();                            // rank 0 of several: A_root as A_self, factored
+  void factor_local(const crs_t& M);
   void direct_solve(const mv_t& b, mv_t& x) const;  // x = (KLU2's factored matrix)^-1 b
 };
 
@@ -105,7 +109,6 @@ DirectSolver* LinearSolver::direct() { return impl_->direct.get(); }
 const DirectSolver* LinearSolver::direct() const { return impl_->direct.get(); }
 
 void LinearSolver::Impl::factor() {
-  Teuchos::RCP<crs_t> M = A;
   if (A->getComm()->getSize() > 1) {
     if (root_map.is_null()) {
       const auto n = A->getRowMap()->getGlobalNumElements();
@@ -115,8 +118,38 @@ void LinearSolver::Impl::factor() {
     }
     A_root =
         Tpetra::importAndFillCompleteCrsMatrix<crs_t>(A, *to_root, root_map, root_map);
-    if (A->getComm()->getRank() != 0) return;
-    // Rank 0 alone factors a copy on MPI_COMM_SELF, columns renumbered by global id.
+    // Rank 0 alone factors a copy on MPI_COMM_SELF, columns renumbered by global id; a
+    // failure there (a singular matrix) is broadcast, so every rank throws, none waits.
+    int failed = 0;
+    std::string what;
+    if (A->getComm()->getRank() == 0) {
+      try {
+        factor_root();
+      } catch (const std::exception& e) {
+        failed = 1;
+        what = e.what();
+      }
+    }
+    Teuchos::broadcast(*A->getComm(), 0, &failed);
+    if (failed) throw std::runtime_error(what.empty() ? "KLU2: the factorisation failed on rank 0" : what);
+    return;
+  }
+  factor_local(*A);
+}
+
+// KLU2 on a matrix of one rank (its rows sorted); the row offsets, int as KLU2 wants them,
+// copied once: the pattern does not change.
+void LinearSolver::Impl::factor_local(const crs_t& M) {
+  auto lm = M.getLocalMatrixHost();
+  const int n = static_cast<int>(lm.numRows());
+  if (direct_rows.empty())
+    direct_rows.assign(lm.graph.row_map.data(), lm.graph.row_map.data() + n + 1);
+  direct->update(n, direct_rows.data(), lm.graph.entries.data(), lm.values.data());
+}
+
+// The gathered matrix (A_root) on rank 0 as a matrix of MPI_COMM_SELF (A_self), factored.
+void LinearSolver::Impl::factor_root() {
+  {
     const auto n = root_map->getGlobalNumElements();
     if (self_map.is_null()) {
       auto self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
@@ -153,13 +186,8 @@ void LinearSolver::Impl::factor() {
     Kokkos::deep_copy(vals, hv);
     A_self = Teuchos::rcp(new crs_t(self_map, self_map, rows, cols, vals));
     A_self->fillComplete(self_map, self_map);
-    M = A_self;
   }
-  auto lm = M->getLocalMatrixHost();
-  const int n = static_cast<int>(lm.numRows());
-  if (direct_rows.empty())
-    direct_rows.assign(lm.graph.row_map.data(), lm.graph.row_map.data() + n + 1);
-  direct->update(n, direct_rows.data(), lm.graph.entries.data(), lm.values.data());
+  factor_local(*A_self);
 }
 
 void LinearSolver::Impl::direct_solve(const mv_t& b, mv_t& x) const {

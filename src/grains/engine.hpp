@@ -52,6 +52,7 @@ struct EngineSettings {
   double substep_fraction = 0.125;
   int max_substeps = 64;
   double mu_grain = 0.9, mu_wall = 0.3;
+  double damping = 0;  // viscous damping of body velocities (1/s): sample preparation only
 };
 
 struct StepStats {

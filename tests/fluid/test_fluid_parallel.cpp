@@ -7,6 +7,10 @@
 
 #include "scenes/fluid_case.hpp"
 #include "fluid_cases.hpp"
+#include "fluid/linear_solver.hpp"
+
+#include <Teuchos_DefaultMpiComm.hpp>
+#include <stdexcept>
 
 using namespace talus::fluid;
 
@@ -90,4 +94,25 @@ TEST(FluidParallel, JacobianSameOnAllRankCounts) {
     m = std::max(m, std::abs(b[i]));
   }
   EXPECT_LT(d, 1e-12 * m);
+}
+
+// A singular matrix on several ranks: rank 0 alone factors it (the matrix gathered there),
+// and every rank must throw, not only rank 0 (the others would wait in their next
+// collective call for a rank that has left).
+TEST(FluidParallel, SingularMatrixThrowsOnEveryRank) {
+  auto comm = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_WORLD));
+  const size_t n = 8;
+  auto map = Teuchos::rcp(new map_t(n, 0, comm));
+  auto A = Teuchos::rcp(new crs_t(map, 2));
+  for (size_t i = 0; i < map->getNodeNumElements(); ++i) {
+    const go_t row = map->getGlobalElement(i);
+    // Rows 6 and 7 equal: singular.
+    const go_t col = row == 7 ? 6 : row;
+    A->insertGlobalValues(row, Teuchos::tuple<go_t>(col), Teuchos::tuple<scalar_t>(1.0 + (row == 7 ? 0 : row)));
+  }
+  A->fillComplete();
+  FluidConfig cfg;
+  cfg.solver = "klu2";
+  LinearSolver solver(cfg, A);
+  EXPECT_THROW(solver.update(), std::runtime_error) << "rank " << comm->getRank();
 }

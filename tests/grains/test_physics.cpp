@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "helpers.hpp"
 
@@ -51,6 +52,38 @@ double slide_velocity(const Incline& c, double r, double time, double* drift) {
   auto h = read(e);
   if (drift) *drift = std::hypot(h.x[0] - h0.x[0], h.y[0] - h0.y[0]);
   return h.vx[0] * ct - h.vy[0] * st;  // velocity down the slope
+}
+
+// Preparation damping (EngineSettings::damping, column/preparation_damping): a body pressed
+// by a contact loses velocity as 1 / (1 + c dt) a step; a body falling free, or only near
+// another (inside the alert distance, no impulse), keeps the undamped scheme bit for bit.
+TEST(Damping, PressedBodyDecaysAsTheSchemeFreeOnesAreUntouched) {
+  const double r = 0.01, dt = 1e-3, c = 20.0, v0 = 0.5;
+  const int steps = 200;
+  SegmentSpec floor{-10.0, 0.0, 10.0, 0.0, 1, false};
+  // A 3-disk block at height y above the floor, moving sideways at v0.
+  auto block = [&](double damping, double gy, double y, double mu) {
+    auto s = settings(0, gy, mu, mu);
+    s.damping = damping;
+    Engine e(s);
+    e.build({line(0.0, y, 3, r)}, {floor});
+    Kokkos::deep_copy(Kokkos::subview(e.bodies.v, 0, 0), v0);
+    for (int i = 0; i < steps; ++i) e.step(dt);
+    return read(e);
+  };
+  // Sliding on a frictionless floor: pressed (R_n = m g dt), so only the damping slows it.
+  const auto undamped = block(0.0, -g, r, 0.0), damped = block(c, -g, r, 0.0);
+  EXPECT_NEAR(undamped.vx[0], v0, 1e-12);
+  EXPECT_NEAR(damped.vx[0], v0 * std::pow(1.0 + c * dt, -steps), 1e-12);
+  EXPECT_NEAR(damped.vy[0], 0.0, 1e-12);  // the contact still holds: no sinking
+  // Falling free, and drifting inside the alert distance of the floor without gravity (a
+  // contact is detected, no impulse): the same bits as without damping.
+  for (auto [gy, y] : {std::pair{-g, 1.0}, std::pair{0.0, r * 1.2}}) {
+    const auto a = block(0.0, gy, y, 0.3), b = block(c, gy, y, 0.3);
+    EXPECT_EQ(a.vx[0], b.vx[0]) << gy;
+    EXPECT_EQ(a.vy[0], b.vy[0]) << gy;
+    EXPECT_EQ(a.y[0], b.y[0]) << gy;
+  }
 }
 
 TEST(Incline, BlockSlidesWithCoulombAcceleration) {
