@@ -23,12 +23,12 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 message(STATUS "talus: Trilinos ${Trilinos_VERSION} from ${Trilinos_DIR}")
 
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE TALUS_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT TALUS_GIT_HASH)
-  set(TALUS_GIT_HASH unknown)
-endif()
-configure_file(src/app/version.hpp.in ${CMAKE_BINARY_DIR}/generated/talus_version.hpp @ONLY)
+# The commit in the version header is read at every build, not only at configure time.
+set(_version_args -DSRC=${CMAKE_SOURCE_DIR} -DDST=${CMAKE_BINARY_DIR}/generated/talus_version.hpp
+    -DPROJECT_VERSION=${PROJECT_VERSION} -DTrilinos_VERSION=${Trilinos_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/git_version.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${_version_args})
+add_custom_target(talus_version COMMAND ${CMAKE_COMMAND} ${_version_args}
+                  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/talus_version.hpp)
 
 set(TALUS_WARNINGS -Wall -Wextra)
 
@@ -48,6 +48,7 @@ target_compile_definitions(talus_deps INTERFACE TALUS_SOURCE_DIR="${CMAKE_SOURCE
 # initialisation, and a static archive would drop a unit nothing references (its checks with
 # it), so a test binary could validate decks less than talus does.
 add_library(talus_core OBJECT ${TALUS_CORE_SOURCES})
+add_dependencies(talus_core talus_version)
 target_link_libraries(talus_core PUBLIC talus_deps)
 target_compile_options(talus_core PRIVATE ${TALUS_WARNINGS})
 

@@ -185,8 +185,12 @@ TEST(Collision, HeadOnInelasticClustersConserveMomentum) {
   double p = m(0) * h.vx[0] + m(1) * h.vx[1];
   EXPECT_NEAR(p, p0, 1e-12 * std::fabs(p0));
   EXPECT_NEAR(m(0) * h.vy[0] + m(1) * h.vy[1], 0.0, 1e-15);
-  EXPECT_NEAR(h.vx[1] - h.vx[0], 0.0, 1e-12);  // perfectly inelastic: no rebound
-  EXPECT_NEAR(h.vx[0], p0 / (m(0) + m(1)), 1e-12);
+  // Perfectly inelastic: no rebound. Plain Gauss-Seidel solves one contact exactly;
+  // over-relaxed, it stops once an iteration changes velocities by less than tol/dt, with
+  // an error of that order left (measured 1.7e-10 m/s at omega 1.4, tol/dt 1e-8 m/s).
+  const double v_err = e.settings.omega == 1.0 ? 1e-12 : e.settings.tol / 1e-4;
+  EXPECT_NEAR(h.vx[1] - h.vx[0], 0.0, v_err);
+  EXPECT_NEAR(h.vx[0], p0 / (m(0) + m(1)), v_err);
 }
 
 // An off-centre impact without gravity: a spinning 3-disk grain strikes the lowest disk
