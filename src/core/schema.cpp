@@ -174,8 +174,9 @@ void grain_schema(Schema& s) {
         "2.5 x preparation_substep_fraction when that is larger)", 0.0, 10.0);
   s.num("column/preparation_tol", 0.0, "nscd/tol while the sample is made (0: nscd/tol) (m)", 0.0, 1.0);
   s.num("column/preparation_damping", 0.0,
-        "viscous damping of the grains' velocities while the sample is made (1/s; 0: none): v and omega "
-        "scaled by 1 / (1 + c dt) each step; the collapse is undamped",
+        "damping while the sample is made (1/s; 0: none): after each solve, v and omega of every grain "
+        "pressed by a contact scaled by 1 / (1 + c dt) (free or only near grains are not); stops tall "
+        "packings ringing; the collapse is undamped",
         0.0, 1e4);
   s.num("column/settle_ke", 1e-5, "a settling stage ends when E_k/(M g d) is below this", 1e-14, 1.0);
   s.num("column/settle_max_time", 2.0, "longest time of one settling stage (s)", 1e-3, 1e3);

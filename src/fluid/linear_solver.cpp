@@ -149,44 +149,42 @@ void LinearSolver::Impl::factor_local(const crs_t& M) {
 
 // The gathered matrix (A_root) on rank 0 as a matrix of MPI_COMM_SELF (A_self), factored.
 void LinearSolver::Impl::factor_root() {
-  {
-    const auto n = root_map->getGlobalNumElements();
-    if (self_map.is_null()) {
-      auto self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
-      self_map = Teuchos::rcp(new map_t(n, 0, self));
-    }
-    auto lm = A_root->getLocalMatrixHost();
-    auto colmap = A_root->getColMap();
-    using rows_t = typename crs_t::local_graph_device_type::row_map_type::non_const_type;
-    using cols_t = typename crs_t::local_graph_device_type::entries_type::non_const_type;
-    using vals_t = typename crs_t::local_matrix_device_type::values_type::non_const_type;
-    rows_t rows("fluid::self_rows", lm.graph.row_map.extent(0));
-    cols_t cols("fluid::self_cols", lm.graph.entries.extent(0));
-    vals_t vals("fluid::self_vals", lm.values.extent(0));
-    auto hr = Kokkos::create_mirror_view(rows);
-    auto hc = Kokkos::create_mirror_view(cols);
-    auto hv = Kokkos::create_mirror_view(vals);
-    for (size_t i = 0; i < hr.extent(0); ++i) hr(i) = lm.graph.row_map(i);
-    for (size_t k = 0; k < hc.extent(0); ++k) {
-      hc(k) = static_cast<lo_t>(colmap->getGlobalElement(lm.graph.entries(k)));
-      hv(k) = lm.values(k);
-    }
-    // Sort each row by column (KLU2 expects sorted rows).
-    for (size_t i = 0; i + 1 < hr.extent(0); ++i) {
-      std::vector<std::pair<lo_t, double>> row;
-      for (size_t k = hr(i); k < hr(i + 1); ++k) row.emplace_back(hc(k), hv(k));
-      std::sort(row.begin(), row.end());
-      for (size_t k = hr(i), j = 0; k < hr(i + 1); ++k, ++j) {
-        hc(k) = row[j].first;
-        hv(k) = row[j].second;
-      }
-    }
-    Kokkos::deep_copy(rows, hr);
-    Kokkos::deep_copy(cols, hc);
-    Kokkos::deep_copy(vals, hv);
-    A_self = Teuchos::rcp(new crs_t(self_map, self_map, rows, cols, vals));
-    A_self->fillComplete(self_map, self_map);
+  const auto n = root_map->getGlobalNumElements();
+  if (self_map.is_null()) {
+    auto self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
+    self_map = Teuchos::rcp(new map_t(n, 0, self));
   }
+  auto lm = A_root->getLocalMatrixHost();
+  auto colmap = A_root->getColMap();
+  using rows_t = typename crs_t::local_graph_device_type::row_map_type::non_const_type;
+  using cols_t = typename crs_t::local_graph_device_type::entries_type::non_const_type;
+  using vals_t = typename crs_t::local_matrix_device_type::values_type::non_const_type;
+  rows_t rows("fluid::self_rows", lm.graph.row_map.extent(0));
+  cols_t cols("fluid::self_cols", lm.graph.entries.extent(0));
+  vals_t vals("fluid::self_vals", lm.values.extent(0));
+  auto hr = Kokkos::create_mirror_view(rows);
+  auto hc = Kokkos::create_mirror_view(cols);
+  auto hv = Kokkos::create_mirror_view(vals);
+  for (size_t i = 0; i < hr.extent(0); ++i) hr(i) = lm.graph.row_map(i);
+  for (size_t k = 0; k < hc.extent(0); ++k) {
+    hc(k) = static_cast<lo_t>(colmap->getGlobalElement(lm.graph.entries(k)));
+    hv(k) = lm.values(k);
+  }
+  // Sort each row by column (KLU2 expects sorted rows).
+  for (size_t i = 0; i + 1 < hr.extent(0); ++i) {
+    std::vector<std::pair<lo_t, double>> row;
+    for (size_t k = hr(i); k < hr(i + 1); ++k) row.emplace_back(hc(k), hv(k));
+    std::sort(row.begin(), row.end());
+    for (size_t k = hr(i), j = 0; k < hr(i + 1); ++k, ++j) {
+      hc(k) = row[j].first;
+      hv(k) = row[j].second;
+    }
+  }
+  Kokkos::deep_copy(rows, hr);
+  Kokkos::deep_copy(cols, hc);
+  Kokkos::deep_copy(vals, hv);
+  A_self = Teuchos::rcp(new crs_t(self_map, self_map, rows, cols, vals));
+  A_self->fillComplete(self_map, self_map);
   factor_local(*A_self);
 }
 

@@ -259,7 +259,8 @@ void Engine::substep(double dt, int level, StepStats& st) {
     st.worst_error = std::max(st.worst_error, st.nscd.error);
   }
   clock.reset();
-  if (settings.damping > 0 && contacts.n > 0) damp_pressed(bodies, contacts, nscd_.inc.start, nscd_.inc.list, 1.0 / (1.0 + settings.damping * dt));
+  if (settings.damping > 0 && contacts.n > 0)  // sample preparation only
+    damp_pressed(bodies, contacts, nscd_.inc.start, nscd_.inc.list, 1.0 / (1.0 + settings.damping * dt));
   update_positions(bodies, dt);
   if (settings.overlap_projection > 0)
     st.projected += nscd_.project(bodies, contacts, dt, settings.overlap_projection * 2 * r_min, settings.projection_sweeps);

@@ -74,8 +74,8 @@ void report_settled(const ColumnRun& run) {
     std::ostringstream w;
     w << "warning: " << sim.stage_name << " reached column/settle_max_time (" << sim.deck.num("column/settle_max_time")
       << " s) still moving: E_k/(M g d) = " << ke << " (at rest below column/settle_ke = "
-      << sim.deck.num("column/settle_ke") << "); the sample is not at rest (raise column/settle_max_time, or column/preparation_tol if "
-         "E_k stops falling)";
+      << sim.deck.num("column/settle_ke") << "); the sample is not at rest (raise column/settle_max_time, or column/preparation_damping if "
+         "E_k stops falling: a tall frictionless packing rings)";
     sim.out.log(w.str());
   }
 }
