@@ -1,6 +1,7 @@
 // Physics of the dry engine against analytic references (docs/validation.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -279,9 +280,8 @@ TEST(Collision, OffCentreImpactConservesMomentaAndDoesNotApproach) {
   EXPECT_GT(std::fabs(h.vy[1] - b.vy), 0.01);
 }
 
-// A hundred and twenty grains dropped in a closed box. With a converged contact
-// solve the scheme dissipates; at nscd/tol = 1e-7 m, rises of up to 1e-4 of E_p per
-// step were measured (GS residual work), so the test solves to 1e-9 m.
+// A hundred and twenty grains dropped in a closed box: the scheme dissipates, to the
+// residual work of solves stopped at their error.
 TEST(Deposition, BoxOfGrainsIsDissipativeWithSmallOverlap) {
   Engine e(settings(0, -g, 0.9, 0.3));
   e.settings.tol = 1e-9;
@@ -301,19 +301,34 @@ TEST(Deposition, BoxOfGrainsIsDissipativeWithSmallOverlap) {
   const double H = 0.5;
   e.build(b, {{0, 0, W, 0, 1, false}, {0, 0, 0, H, 1, false}, {W, 0, W, H, 1, false}, {0, H, W, H, 1, false}});
   const double dt = 2e-4;
-  double e_prev = 1e300, max_overlap = 0, max_rise = 0;
+  // Perfectly inelastic contacts make no energy: a step raises E_k + E_p only by the work
+  // of what its solve left unsolved, each layer's impulses (the weight above it, times dt)
+  // acting through the step's error err (a length), so by about M g err per layer. err is
+  // tol, or the larger error of a solve stopped unconverged (cap, cycle, plateau): a third
+  // of these steps are. Measured so, the bound holds for every solver option at 1e-9 and at
+  // 1e-7 m, where rises of 1e-4 E_p a step were once read as a failure.
+  const double E0 = energies(e).ep + energies(e).ek();
+  double e_prev = E0, max_overlap = 0, worst = 0, risen = 0;
   for (int i = 0; i < 2500; ++i) {
-    e.step(dt);
+    const StepStats st = e.step(dt);
     max_overlap = std::max(max_overlap, test::measured_overlap(e));  // the positions, not the solver's estimate
-    auto en = energies(e);
-    double tot = en.ep + en.ek();
-    max_rise = std::max(max_rise, tot - e_prev);
-    e_prev = tot;
+    const auto en = energies(e);
+    const auto h = read(e);
+    const double top = *std::max_element(h.y.begin(), h.y.end()) + 4 * r;  // above the highest disk
+    const double err = std::max({e.settings.tol, st.nscd.error, st.worst_error});
+    const double rise = en.ep + en.ek() - e_prev;
+    worst = std::max(worst, rise / (en.mass * g * err * (top / (2 * r))));
+    risen += std::max(rise, 0.0);
+    e_prev = en.ep + en.ek();
   }
   auto en = energies(e);
   EXPECT_LT(max_overlap, 0.01 * 2 * r);
-  // E_k + E_p never increases (to round-off of the energy sums).
-  EXPECT_LT(max_rise, 1e-6 * std::fabs(en.ep));
+  // Measured 0.17-1.31 over the six solver bundles (legacy the most); an impulse 2 % too
+  // strong (a restitution of 0.02) gives 17 and more.
+  EXPECT_LT(worst, 2.0);
+  // All the rises together are a trace of what the contacts dissipated (measured 2e-6 to
+  // 4.4e-5 of it over the bundles at this tol; 1e-4 to 5e-4 at 1e-7 m).
+  EXPECT_LT(risen, 2e-4 * (E0 - en.ep - en.ek()));
   EXPECT_LT(en.ek(), 1e-3 * std::fabs(en.ep));  // it has come (nearly) to rest
 }
 
