@@ -10,6 +10,7 @@
 // and clears large work arrays on every call.)
 
 #include <algorithm>
+#include <utility>
 
 #include "kernels/common/scan.hpp"
 #include "kernels/common/search.hpp"
@@ -67,6 +68,9 @@ struct Colouring {
   Kokkos::View<unsigned long long*, device_t> priority;
   int ncolours = 0;
   int_v count_;
+  int_v todo_, todo_next_, todo_offsets_;  // contacts still to colour, compacted each round
+  int_v resume_;                            // where each one's scan of its neighbours goes on
+  Kokkos::View<unsigned long long*, device_t> used_;  // the colours it has seen so far
 
   // Colours c (fills c.colour, 0-based) given the body incidence lists. Incremental
   // (keep = true): a contact whose key was in the last colouring keeps its colour (the
@@ -110,16 +114,46 @@ struct Colouring {
                               Kokkos::Max<int>(top));
       ncolours = top + 1;
     }
+    // A round reads only the contacts still to colour, compacted after each round (a pass
+    // over all contacts every round was half the legacy preparation's step), and a contact
+    // blocked by an uncoloured neighbour of higher priority resumes its scan there the next
+    // round: the neighbours before it stay as they were (coloured ones keep their colour,
+    // kept in `used`; lower-priority ones wait for this contact), so the colours are the same.
+    if (int(todo_.extent(0)) < n) {
+      todo_ = int_v("Colouring::todo", c.capacity);
+      todo_next_ = int_v("Colouring::todo_next", c.capacity);
+      todo_offsets_ = int_v("Colouring::todo_offsets", c.capacity + 1);
+      resume_ = int_v("Colouring::resume", c.capacity);
+      used_ = Kokkos::View<unsigned long long*, device_t>("Colouring::used", c.capacity);
+    }
+    auto rs = resume_;
+    auto us = used_;
+    {
+      auto td = todo_;
+      left = exclusive_scan(
+          "Colouring::todo", n, todo_offsets_, KOKKOS_LAMBDA(int k) { return col(k) < 0 ? 1 : 0; },
+          KOKKOS_LAMBDA(int k, int at) {
+            if (col(k) >= 0) return;
+            td(at) = k;
+            rs(k) = as(k);
+            us(k) = 0;
+          });
+    }
     while (left > 0) {
-      Kokkos::parallel_for("Colouring::round", range_t(0, n), KOKKOS_LAMBDA(int k) {
-        nx(k) = col(k);
-        if (col(k) >= 0) return;
-        unsigned long long used = 0;  // colours 0..63 taken by coloured neighbours
-        for (int e = as(k); e < as(k + 1); ++e) {
+      auto td = todo_, tn = todo_next_;
+      Kokkos::parallel_for("Colouring::round", range_t(0, left), KOKKOS_LAMBDA(int i) {
+        const int k = td(i);
+        nx(k) = -1;
+        unsigned long long used = us(k);  // colours 0..63 taken by coloured neighbours
+        for (int e = rs(k); e < as(k + 1); ++e) {
           int j = ad(e);
           int cj = col(j);
           if (cj < 0) {
-            if (pr(j) > pr(k) || (pr(j) == pr(k) && j > k)) return;  // a neighbour goes first
+            if (pr(j) > pr(k) || (pr(j) == pr(k) && j > k)) {  // a neighbour goes first
+              rs(k) = e;
+              us(k) = used;
+              return;
+            }
           } else if (cj < 64) {
             used |= 1ull << cj;
           }
@@ -135,17 +169,20 @@ struct Colouring {
         }
         nx(k) = pick;
       });
-      int remaining = 0, top = 0;
+      int top = 0;
       Kokkos::parallel_reduce(
-          "Colouring::commit", range_t(0, n),
-          KOKKOS_LAMBDA(int k, int& r, int& mx) {
+          "Colouring::commit", range_t(0, left),
+          KOKKOS_LAMBDA(int i, int& mx) {
+            const int k = td(i);
             col(k) = nx(k);
-            if (nx(k) < 0) ++r;
             if (nx(k) > mx) mx = nx(k);
           },
-          remaining, Kokkos::Max<int>(top));
-      left = remaining;
+          Kokkos::Max<int>(top));
       ncolours = std::max(ncolours, top + 1);
+      left = exclusive_scan(
+          "Colouring::compact", left, todo_offsets_, KOKKOS_LAMBDA(int i) { return col(td(i)) < 0 ? 1 : 0; },
+          KOKKOS_LAMBDA(int i, int at) { if (col(td(i)) < 0) tn(at) = td(i); });
+      std::swap(todo_, todo_next_);
     }
     if (!keep) fresh_colours_ = ncolours;
     group(c);
