@@ -10,6 +10,9 @@ talus:
   nscd:
     dt: 2.0e-4
   column:
+    # The immersed front creeps long after the dry one stops: the a = 2 column was still
+    # creeping at 10 s (20 tau with g*; the a = 1 one stopped at 7.1 s), so 30 s.
+    max_time: 30.0
     # Damped preparation (docs/numerics.md): a frictionless packing this tall rings under the
     # warm-started solve and is never at rest undamped (the a = 2-height proxy: E_k/(M g d)
     # 0.022 and 0.22 at the end of its deposit and frozen settling; with 10/s, 5e-6 and 4e-6).
