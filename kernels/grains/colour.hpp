@@ -114,8 +114,8 @@ struct Colouring {
                               Kokkos::Max<int>(top));
       ncolours = top + 1;
     }
-    // A round reads only the contacts still to colour, compacted after each round (a pass
-    // over all contacts every round was half the legacy preparation's step), and a contact
+    // A round reads only the contacts still to colour, compacted after each round (the
+    // colouring was half of the legacy preparation's time), and a contact
     // blocked by an uncoloured neighbour of higher priority resumes its scan there the next
     // round: the neighbours before it stay as they were (coloured ones keep their colour,
     // kept in `used`; lower-priority ones wait for this contact), so the colours are the same.
@@ -144,7 +144,7 @@ struct Colouring {
       Kokkos::parallel_for("Colouring::round", range_t(0, left), KOKKOS_LAMBDA(int i) {
         const int k = td(i);
         nx(k) = -1;
-        unsigned long long used = us(k);  // colours 0..63 taken by coloured neighbours
+        unsigned long long used = us(k);  // colours 0..63 of the coloured neighbours seen so far
         for (int e = rs(k); e < as(k + 1); ++e) {
           int j = ad(e);
           int cj = col(j);

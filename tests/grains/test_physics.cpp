@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <utility>
+#include <vector>
 
 #include "helpers.hpp"
 
@@ -303,31 +304,39 @@ TEST(Deposition, BoxOfGrainsIsDissipativeWithSmallOverlap) {
   const double dt = 2e-4;
   // Perfectly inelastic contacts make no energy: a step raises E_k + E_p only by the work
   // of what its solve left unsolved, each layer's impulses (the weight above it, times dt)
-  // acting through the step's error err (a length), so by about M g err per layer. err is
-  // tol, or the larger error of a solve stopped unconverged (cap, cycle, plateau): a third
-  // of these steps are. Measured so, the bound holds for every solver option at 1e-9 and at
-  // 1e-7 m, where rises of 1e-4 E_p a step were once read as a failure.
+  // acting through the step's error err (a length), so by about M g err per layer of the
+  // pile. err is tol, or the larger error of a solve accepted unconverged (on its cap, a
+  // cycle or a plateau): about a third of these steps are. The layers are counted in the
+  // settled pile, after the run.
   const double E0 = energies(e).ep + energies(e).ek();
-  double e_prev = E0, max_overlap = 0, worst = 0, risen = 0;
+  double e_prev = E0, max_overlap = 0, worst_err = 0, risen = 0;
+  std::vector<double> rise_per_err;  // rise / (M g err) of each step
   for (int i = 0; i < 2500; ++i) {
     const StepStats st = e.step(dt);
     max_overlap = std::max(max_overlap, test::measured_overlap(e));  // the positions, not the solver's estimate
     const auto en = energies(e);
-    const auto h = read(e);
-    const double top = *std::max_element(h.y.begin(), h.y.end()) + 4 * r;  // above the highest disk
     const double err = std::max({e.settings.tol, st.nscd.error, st.worst_error});
+    worst_err = std::max(worst_err, err);
     const double rise = en.ep + en.ek() - e_prev;
-    worst = std::max(worst, rise / (en.mass * g * err * (top / (2 * r))));
+    rise_per_err.push_back(rise / (en.mass * g * err));
     risen += std::max(rise, 0.0);
     e_prev = en.ep + en.ek();
   }
   auto en = energies(e);
+  const auto h = read(e);
+  const double layers = (*std::max_element(h.y.begin(), h.y.end()) + 5 * r) / (2 * r);  // above the top disk
+  const double worst = *std::max_element(rise_per_err.begin(), rise_per_err.end()) / layers;
   EXPECT_LT(max_overlap, 0.01 * 2 * r);
-  // Measured 0.17-1.31 over the six solver bundles (legacy the most); an impulse 2 % too
-  // strong (a restitution of 0.02) gives 17 and more.
+  // The bound is only as good as the errors it is given. Solves accepted unconverged in the
+  // impacts reach 1.8e-6 to 1.3e-5 m over the bundles (the cap at this tol); none may reach
+  // 5 % d. The sum below does not depend on them.
+  EXPECT_LT(worst_err, 0.05 * 2 * r);
+  // Measured 0.16-1.28 over the baseline and the five slow-labelled solver bundles, 0.12-0.98
+  // over four of them at 1e-7 m. An impulse 2 % too strong (a restitution of 0.02) fails all
+  // three: 2.9 here, accepted errors of 1.4e-3 m, and rises 1e4 times the energy lost.
   EXPECT_LT(worst, 2.0);
-  // All the rises together are a trace of what the contacts dissipated (measured 2e-6 to
-  // 4.4e-5 of it over the bundles at this tol; 1e-4 to 5e-4 at 1e-7 m).
+  // All the rises together are a trace of the energy lost (measured 2e-6 to 4.4e-5 of it over
+  // the bundles at this tol; 1e-4 to 5e-4 at 1e-7 m, so this bound is for this tol only).
   EXPECT_LT(risen, 2e-4 * (E0 - en.ep - en.ek()));
   EXPECT_LT(en.ek(), 1e-3 * std::fabs(en.ep));  // it has come (nearly) to rest
 }
