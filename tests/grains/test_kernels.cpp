@@ -150,19 +150,29 @@ TEST(NeighbourList, SameContactsAsTheFullDetectionWhileBodiesMove) {
   EXPECT_GT(list.rebuilds, 3);
 }
 
+// Bodies on a floor, their contacts detected (alert 2 mm) and coloured from scratch.
+struct ColouredScene {
+  Engine e{test::settings(0, -9.81, 0.9, 0.3)};
+  Contacts c;
+  Colouring col;
+  explicit ColouredScene(const std::vector<BodySpec>& b) {
+    e.build(b, {{-1, 0, 1, 0, 1, false}});
+    Detector det;
+    det.run(e.bodies, e.disks, e.segments, e.materials, 0.002, c);
+    Incidence inc;
+    inc.build(e.bodies.n, c);
+    col.run(e.bodies, c, inc);
+  }
+};
+
 TEST(Colour, NoTwoContactsOfOneColourShareAMovableBody) {
   std::vector<BodySpec> b;
   for (int i = 0; i < 30; ++i)
     for (int j = 0; j < 10; ++j) b.push_back(test::line(0.0205 * i, 0.0205 * j + 0.01, 1, 0.01));
-  Engine e(test::settings(0, -9.81, 0.9, 0.3));
-  e.build(b, {{-1, 0, 1, 0, 1, false}});
-  Detector det;
-  Contacts c;
-  det.run(e.bodies, e.disks, e.segments, e.materials, 0.002, c);
-  Incidence inc;
-  inc.build(e.bodies.n, c);
-  Colouring col;
-  col.run(e.bodies, c, inc);
+  ColouredScene scene(b);
+  Engine& e = scene.e;
+  Contacts& c = scene.c;
+  Colouring& col = scene.col;
   ASSERT_GT(c.n, 500);
   EXPECT_LE(col.ncolours, 12);
   auto colour = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.colour);
@@ -173,6 +183,59 @@ TEST(Colour, NoTwoContactsOfOneColourShareAMovableBody) {
       if (cb(k, side) >= 0) {
         EXPECT_EQ(seen[colour(k)][cb(k, side)]++, 0) << "contact " << k;
       }
+}
+
+// Jones-Plassmann with fixed priorities colours a contact once every neighbour of higher
+// priority has its colour, with the smallest colour they lack: the greedy colouring in the
+// order of decreasing priority, computed here on the host from the contacts and bodies alone.
+TEST(Colour, IsTheGreedyColouringInPriorityOrder) {
+  std::vector<BodySpec> b;
+  unsigned long long s = 7;
+  auto rnd = [&]() {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    return double(s >> 11) * 0x1.0p-53;
+  };
+  for (int i = 0; i < 16; ++i)
+    for (int j = 0; j < 12; ++j)
+      b.push_back(test::line(0.0215 * i + 0.002 * rnd(), 0.0075 * j + 0.003, 3, 0.0035 * (1 + 0.05 * rnd()), M_PI * rnd()));
+  ColouredScene scene(b);
+  Engine& e = scene.e;
+  Contacts& c = scene.c;
+  Colouring& col = scene.col;
+  ASSERT_GT(c.n, 1000);
+  auto colour = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.colour);
+  auto cb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.body);
+  auto key = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.key);
+  auto flags = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.bodies.flags);
+  auto priority = [&](int k) {  // splitmix64 of the key, as the colouring hashes it
+    unsigned long long h = (unsigned long long)key(k) * 0x9E3779B97F4A7C15ull;
+    h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
+    h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
+    return h ^ (h >> 31);
+  };
+  std::vector<int> order(c.n);
+  for (int k = 0; k < c.n; ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](int a, int z) {
+    return priority(a) != priority(z) ? priority(a) > priority(z) : a > z;
+  });
+  std::vector<std::vector<int>> at(e.bodies.n);  // contacts of each movable body
+  for (int k = 0; k < c.n; ++k)
+    for (int side = 0; side < 2; ++side)
+      if (cb(k, side) >= 0 && !(flags(cb(k, side)) & kFixed)) at[cb(k, side)].push_back(k);
+  std::vector<int> ref(c.n, -1);
+  int most = 0;
+  for (int k : order) {
+    std::vector<char> taken(most + 2, 0);
+    for (int side = 0; side < 2; ++side)
+      if (cb(k, side) >= 0 && !(flags(cb(k, side)) & kFixed))
+        for (int j : at[cb(k, side)])
+          if (j != k && ref[j] >= 0) taken[ref[j]] = 1;
+    while (taken[++ref[k]]) {
+    }
+    most = std::max(most, ref[k] + 1);
+  }
+  EXPECT_EQ(col.ncolours, most);
+  for (int k = 0; k < c.n; ++k) ASSERT_EQ(colour(k), ref[k]) << "contact " << k;
 }
 
 }  // namespace
