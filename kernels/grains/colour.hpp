@@ -94,26 +94,17 @@ struct Colouring {
     auto ok = prev_key_;
     auto oc = prev_colour_;
     const int on = keep ? prev_n_ : 0;
-    int left = 0;
-    Kokkos::parallel_reduce("Colouring::init", range_t(0, n), KOKKOS_LAMBDA(int k, int& fresh) {
+    Kokkos::parallel_for("Colouring::init", range_t(0, n), KOKKOS_LAMBDA(int k) {
       unsigned long long h = (unsigned long long)key(k) * 0x9E3779B97F4A7C15ull;  // splitmix64
       h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
       h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
       pr(k) = h ^ (h >> 31);
       const int lo = lower_bound(ok, on, key(k));  // the previous keys are sorted
       col(k) = (lo < on && ok(lo) == key(k)) ? oc(lo) : -1;
-      if (col(k) < 0) ++fresh;
-    }, left);
+    });
     // Only the contacts still to colour read their neighbours: the graph is built for them.
     build_graph(b, c, inc);
     auto as = adj_start, ad = adj;
-    if (left < n) {  // kept colours count even when nothing new is coloured
-      int top = 0;
-      Kokkos::parallel_reduce("Colouring::kept", range_t(0, n),
-                              KOKKOS_LAMBDA(int k, int& mx) { if (col(k) > mx) mx = col(k); },
-                              Kokkos::Max<int>(top));
-      ncolours = top + 1;
-    }
     // A round reads only the contacts still to colour, compacted after each round (the
     // colouring was half of the legacy preparation's time), and a contact
     // blocked by an uncoloured neighbour of higher priority resumes its scan there the next
@@ -128,6 +119,7 @@ struct Colouring {
     }
     auto rs = resume_;
     auto us = used_;
+    int left = 0;
     {
       auto td = todo_;
       left = exclusive_scan(
@@ -138,6 +130,13 @@ struct Colouring {
             rs(k) = as(k);
             us(k) = 0;
           });
+    }
+    if (left < n) {  // kept colours count even when nothing new is coloured
+      int top = 0;
+      Kokkos::parallel_reduce("Colouring::kept", range_t(0, n),
+                              KOKKOS_LAMBDA(int k, int& mx) { if (col(k) > mx) mx = col(k); },
+                              Kokkos::Max<int>(top));
+      ncolours = top + 1;
     }
     while (left > 0) {
       auto td = todo_, tn = todo_next_;

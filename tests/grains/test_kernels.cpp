@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "helpers.hpp"
 #include "kernels/grains/detect.hpp"
@@ -188,22 +189,8 @@ TEST(Colour, NoTwoContactsOfOneColourShareAMovableBody) {
 // Jones-Plassmann with fixed priorities colours a contact once every neighbour of higher
 // priority has its colour, with the smallest colour they lack: the greedy colouring in the
 // order of decreasing priority, computed here on the host from the contacts and bodies alone.
-TEST(Colour, IsTheGreedyColouringInPriorityOrder) {
-  std::vector<BodySpec> b;
-  unsigned long long s = 7;
-  auto rnd = [&]() {
-    s = s * 6364136223846793005ull + 1442695040888963407ull;
-    return double(s >> 11) * 0x1.0p-53;
-  };
-  for (int i = 0; i < 16; ++i)
-    for (int j = 0; j < 12; ++j)
-      b.push_back(test::line(0.0215 * i + 0.002 * rnd(), 0.0075 * j + 0.003, 3, 0.0035 * (1 + 0.05 * rnd()), M_PI * rnd()));
-  ColouredScene scene(b);
-  Engine& e = scene.e;
-  Contacts& c = scene.c;
-  Colouring& col = scene.col;
-  ASSERT_GT(c.n, 1000);
-  auto colour = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.colour);
+// `preset` holds the colours an incremental colouring keeps (-1: to colour).
+std::vector<int> greedy_colours(const Engine& e, const Contacts& c, std::vector<int> ref) {
   auto cb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.body);
   auto key = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.key);
   auto flags = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.bodies.flags);
@@ -213,8 +200,9 @@ TEST(Colour, IsTheGreedyColouringInPriorityOrder) {
     h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
     return h ^ (h >> 31);
   };
-  std::vector<int> order(c.n);
-  for (int k = 0; k < c.n; ++k) order[k] = k;
+  std::vector<int> order;
+  for (int k = 0; k < c.n; ++k)
+    if (ref[k] < 0) order.push_back(k);
   std::sort(order.begin(), order.end(), [&](int a, int z) {
     return priority(a) != priority(z) ? priority(a) > priority(z) : a > z;
   });
@@ -222,20 +210,86 @@ TEST(Colour, IsTheGreedyColouringInPriorityOrder) {
   for (int k = 0; k < c.n; ++k)
     for (int side = 0; side < 2; ++side)
       if (cb(k, side) >= 0 && !(flags(cb(k, side)) & kFixed)) at[cb(k, side)].push_back(k);
-  std::vector<int> ref(c.n, -1);
-  int most = 0;
   for (int k : order) {
-    std::vector<char> taken(most + 2, 0);
+    std::vector<char> taken(c.n + 1, 0);
     for (int side = 0; side < 2; ++side)
       if (cb(k, side) >= 0 && !(flags(cb(k, side)) & kFixed))
         for (int j : at[cb(k, side)])
           if (j != k && ref[j] >= 0) taken[ref[j]] = 1;
     while (taken[++ref[k]]) {
     }
-    most = std::max(most, ref[k] + 1);
   }
-  EXPECT_EQ(col.ncolours, most);
+  return ref;
+}
+
+void expect_colours(const Contacts& c, const Colouring& col, const std::vector<int>& ref) {
+  auto colour = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.colour);
+  EXPECT_EQ(col.ncolours, 1 + *std::max_element(ref.begin(), ref.end()));
   for (int k = 0; k < c.n; ++k) ASSERT_EQ(colour(k), ref[k]) << "contact " << k;
+}
+
+std::vector<BodySpec> random_lines(double shift_every_seventh = 0) {
+  std::vector<BodySpec> b;
+  unsigned long long s = 7;
+  auto rnd = [&]() {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    return double(s >> 11) * 0x1.0p-53;
+  };
+  for (int i = 0; i < 16; ++i)
+    for (int j = 0; j < 12; ++j) {
+      b.push_back(test::line(0.0215 * i + 0.002 * rnd(), 0.0075 * j + 0.003, 3, 0.0035 * (1 + 0.05 * rnd()), M_PI * rnd()));
+      if (b.size() % 7 == 0) b.back().x += shift_every_seventh;
+    }
+  return b;
+}
+
+TEST(Colour, IsTheGreedyColouringInPriorityOrder) {
+  ColouredScene scene(random_lines());
+  ASSERT_GT(scene.c.n, 1000);
+  expect_colours(scene.c, scene.col, greedy_colours(scene.e, scene.c, std::vector<int>(scene.c.n, -1)));
+}
+
+// Incremental: the contacts of the last colouring (same key) keep their colour, the new ones
+// are coloured greedily around them, in priority order.
+TEST(Colour, IncrementalKeepsOldColoursAndIsGreedyForTheNew) {
+  ColouredScene scene(random_lines());
+  std::map<long long, int> before;
+  {
+    auto colour = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), scene.c.colour);
+    auto key = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), scene.c.key);
+    for (int k = 0; k < scene.c.n; ++k) before[(long long)key(k)] = colour(k);
+  }
+  // Every seventh grain moved sideways by a grain width: some contacts persist, some are new.
+  Engine e{test::settings(0, -9.81, 0.9, 0.3)};
+  e.build(random_lines(0.004), {{-1, 0, 1, 0, 1, false}});
+  Contacts c;
+  Detector det;
+  det.run(e.bodies, e.disks, e.segments, e.materials, 0.002, c);
+  Incidence inc;
+  inc.build(e.bodies.n, c);
+  scene.col.run(e.bodies, c, inc, true);
+  auto key = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.key);
+  std::vector<int> preset(c.n, -1);
+  int kept = 0;
+  for (int k = 0; k < c.n; ++k)
+    if (auto it = before.find((long long)key(k)); it != before.end()) {
+      preset[k] = it->second;
+      ++kept;
+    }
+  ASSERT_GT(kept, c.n / 2);
+  ASSERT_LT(kept, c.n - 50);
+  expect_colours(c, scene.col, greedy_colours(e, c, preset));
+}
+
+// A body with more contacts than the 64-bit colour mask: the search beyond the mask.
+TEST(Colour, BeyondSixtyFourColoursIsStillGreedy) {
+  std::vector<BodySpec> b{test::line(0.2, 0.1, 50, 0.004)};  // 50 disks, x from about 0.004 to 0.4
+  for (int i = 0; i < 50; ++i)
+    for (double side : {1.0, -1.0}) b.push_back(test::line(0.004 + 0.008 * i, 0.1 + side * 0.007, 1, 0.0025));
+  ColouredScene scene(b);
+  ASSERT_EQ(scene.c.n, 100);
+  EXPECT_EQ(scene.col.ncolours, 100);
+  expect_colours(scene.c, scene.col, greedy_colours(scene.e, scene.c, std::vector<int>(scene.c.n, -1)));
 }
 
 }  // namespace

@@ -315,7 +315,7 @@ TEST(Deposition, BoxOfGrainsIsDissipativeWithSmallOverlap) {
     const StepStats st = e.step(dt);
     max_overlap = std::max(max_overlap, test::measured_overlap(e));  // the positions, not the solver's estimate
     const auto en = energies(e);
-    const double err = std::max({e.settings.tol, st.nscd.error, st.worst_error});
+    const double err = std::max(e.settings.tol, st.worst_error);
     worst_err = std::max(worst_err, err);
     const double rise = en.ep + en.ek() - e_prev;
     rise_per_err.push_back(rise / (en.mass * g * err));
