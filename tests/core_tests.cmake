@@ -113,6 +113,14 @@ talus_script_test(immersed_runout_below_dry immersed_vs_dry.cmake
                   DEFS DECK_dry=${TALUS_DECKS_OK}/wide_column.yaml DECK_immersed=${TALUS_DECKS_OK}/wide_immersed.yaml
                   LABELS physics coupling)
 
+# The released column is at rest in water: the sample's impulses scaled to the buoyant
+# weight (g*/g) at the release. Warm-started with its dry impulses, the pile rose in the
+# first 6 ms (E_d -2.1e-4 E_p(0)); measured -1.3e-5 (the dry twin at this step: -4.7e-5,
+# the gate's release). Every step is a series row, so the first ones are seen.
+talus_deck_run(immersed_release_at_rest ${TALUS_DECKS_OK}/wide_immersed.yaml
+               SETS column/max_time=0.02 run/series_every=1
+               CHECKS energy.Ed_min_over_Ep0:-5e-5:0 LABELS physics coupling)
+
 # The coupled loop is deterministic too: the tiny column in water on 1 and 2 threads.
 talus_script_test(determinism_threads_immersed determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_immersed.yaml
                   LABELS physics regression coupling)

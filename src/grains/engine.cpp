@@ -151,6 +151,14 @@ int Engine::warm_start(double dt) {
   return hits;
 }
 
+void Engine::scale_warm_start(double f) {
+  auto R = warm.impulse;
+  Kokkos::parallel_for("Engine::scale_warm_start", range_t(0, warm.n), KOKKOS_LAMBDA(int k) {
+    R(k, 0) *= f;
+    R(k, 1) *= f;
+  });
+}
+
 // Largest overlap of the detected contacts, from the positions: -min(gap).
 double Engine::measured_overlap() const {
   auto gap = contacts.gap;

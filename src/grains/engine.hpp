@@ -85,6 +85,10 @@ class Engine {
     double before = 0, after = 0;
   };
   Relief relieve_overlaps(int max_sweeps);
+  // The warm-start impulses times f, for a change of gravity g -> f g (buoyancy at the
+  // release of an immersed column): a packing at rest under g is at rest under f g with
+  // its impulses times f, as Signorini and Coulomb are cones.
+  void scale_warm_start(double f);
   // Rebuilds the engine from the bodies with gone[k] == 0, their state kept (grains that
   // left the domain); walls keep their active flags; the warm start starts over.
   void remove_bodies(const std::vector<char>& gone);

@@ -153,7 +153,13 @@ void release(ColumnRun& run) {
                 std::to_string(relief.before / col.d) + " d -> " + std::to_string(relief.after / col.d) + " d)");
   sim.stage_marks[kRelease] = sim.time;
   sim.stage_marks[kStageStart] = sim.time;
-  if (sim.deck.has("fluid")) couple_fluid(run, sim.step);
+  if (sim.deck.has("fluid")) {
+    couple_fluid(run, sim.step);
+    // The sample's impulses hold its dry weight, the grains in water weigh g*/g of it.
+    // Warm-started with the dry ones, the first solves stopped at their first check and
+    // pushed the pile up (E_p +5e-4 J/m in 3 ms at a = 0.125, docs/coupling.md).
+    sim.engine.scale_warm_start(sim.ep_scale);
+  }
   sim.energy_reference();
   sim.out.log("release at t = " + std::to_string(sim.time) + " s: " + std::to_string(s0.bx.size()) + " grains, H0 = " +
               std::to_string(H0) + " m, porosity " + std::to_string(sim.stage_marks[kPorosity]));
