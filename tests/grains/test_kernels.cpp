@@ -156,13 +156,16 @@ struct ColouredScene {
   Engine e{test::settings(0, -9.81, 0.9, 0.3)};
   Contacts c;
   Colouring col;
-  explicit ColouredScene(const std::vector<BodySpec>& b) {
+  explicit ColouredScene(const std::vector<BodySpec>& b) { recolour(b, false); }
+  // The bodies replaced, their contacts detected and coloured (keep: incrementally, from the
+  // last colouring).
+  void recolour(const std::vector<BodySpec>& b, bool keep) {
     e.build(b, {{-1, 0, 1, 0, 1, false}});
     Detector det;
     det.run(e.bodies, e.disks, e.segments, e.materials, 0.002, c);
     Incidence inc;
     inc.build(e.bodies.n, c);
-    col.run(e.bodies, c, inc);
+    col.run(e.bodies, c, inc, keep);
   }
 };
 
@@ -190,7 +193,8 @@ TEST(Colour, NoTwoContactsOfOneColourShareAMovableBody) {
 // priority has its colour, with the smallest colour they lack: the greedy colouring in the
 // order of decreasing priority, computed here on the host from the contacts and bodies alone.
 // `preset` holds the colours an incremental colouring keeps (-1: to colour).
-std::vector<int> greedy_colours(const Engine& e, const Contacts& c, std::vector<int> ref) {
+std::vector<int> greedy_colours(const Engine& e, const Contacts& c, const std::vector<int>& preset) {
+  std::vector<int> ref = preset;
   auto cb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.body);
   auto key = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.key);
   auto flags = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.bodies.flags);
@@ -260,14 +264,8 @@ TEST(Colour, IncrementalKeepsOldColoursAndIsGreedyForTheNew) {
     for (int k = 0; k < scene.c.n; ++k) before[(long long)key(k)] = colour(k);
   }
   // Every seventh grain moved sideways by a grain width: some contacts persist, some are new.
-  Engine e{test::settings(0, -9.81, 0.9, 0.3)};
-  e.build(random_lines(0.004), {{-1, 0, 1, 0, 1, false}});
-  Contacts c;
-  Detector det;
-  det.run(e.bodies, e.disks, e.segments, e.materials, 0.002, c);
-  Incidence inc;
-  inc.build(e.bodies.n, c);
-  scene.col.run(e.bodies, c, inc, true);
+  scene.recolour(random_lines(0.004), true);
+  const Contacts& c = scene.c;
   auto key = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.key);
   std::vector<int> preset(c.n, -1);
   int kept = 0;
@@ -278,7 +276,7 @@ TEST(Colour, IncrementalKeepsOldColoursAndIsGreedyForTheNew) {
     }
   ASSERT_GT(kept, c.n / 2);
   ASSERT_LT(kept, c.n - 50);
-  expect_colours(c, scene.col, greedy_colours(e, c, preset));
+  expect_colours(c, scene.col, greedy_colours(scene.e, c, preset));
 }
 
 // A body with more contacts than the 64-bit colour mask: the search beyond the mask.
