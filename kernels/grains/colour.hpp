@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <utility>
+#include <vector>
 
 #include "kernels/common/scan.hpp"
 #include "kernels/common/search.hpp"
@@ -60,6 +61,14 @@ struct Incidence {
   }
 };
 
+// A contact's colouring priority: splitmix64 of its key.
+KOKKOS_INLINE_FUNCTION unsigned long long contact_priority(long long key) {
+  unsigned long long h = (unsigned long long)key * 0x9E3779B97F4A7C15ull;
+  h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
+  h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
+  return h ^ (h >> 31);
+}
+
 struct Colouring {
   int_v adj_start, adj;  // contact conflict graph
   int_v colour_start;    // contacts of colour k: order(colour_start(k) .. colour_start(k+1))
@@ -84,10 +93,7 @@ struct Colouring {
       return;
     }
     const int n = c.n;
-    if (int(next.extent(0)) < n) {
-      next = int_v("Colouring::next", c.capacity);
-      priority = Kokkos::View<unsigned long long*, device_t>("Colouring::priority", c.capacity);
-    }
+    reserve(c);
     auto col = c.colour, nx = next;
     auto pr = priority;
     auto key = c.key;
@@ -95,10 +101,7 @@ struct Colouring {
     auto oc = prev_colour_;
     const int on = keep ? prev_n_ : 0;
     Kokkos::parallel_for("Colouring::init", range_t(0, n), KOKKOS_LAMBDA(int k) {
-      unsigned long long h = (unsigned long long)key(k) * 0x9E3779B97F4A7C15ull;  // splitmix64
-      h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
-      h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
-      pr(k) = h ^ (h >> 31);
+      pr(k) = contact_priority(key(k));
       const int lo = lower_bound(ok, on, key(k));  // the previous keys are sorted
       col(k) = (lo < on && ok(lo) == key(k)) ? oc(lo) : -1;
     });
@@ -184,8 +187,108 @@ struct Colouring {
       std::swap(todo_, todo_next_);
     }
     if (!keep) fresh_colours_ = ncolours;
+    prev_fresh_ = !keep;
     group(c);
     remember(c);
+  }
+
+  // The colouring from scratch (run(..., false), the same colours bit for bit), derived from
+  // the last one from scratch of the same bodies. It is the greedy colouring in decreasing
+  // priority, where a contact's colour depends only on its neighbours of higher priority; a
+  // neighbour pair persists with its two contacts (their bodies follow from the keys). So
+  // only the new contacts, the lower neighbours of the contacts gone and, in priority order,
+  // the lower neighbours of every contact whose colour changed are recoloured. Sequential, on
+  // the host: in a settling packing a handful of contacts change a step, where
+  // Jones-Plassmann reads them all in about 30 rounds (half of the legacy preparation's
+  // time). False, nothing done, where it does not apply (a device space, no such last
+  // colouring, more than a quarter of the contacts to recolour): then run() colours.
+  bool refresh(const Bodies& b, const Contacts& c, const Incidence& inc) {
+    if (!kHostExec || !prev_fresh_ || prev_n_ == 0 || c.n == 0) return false;
+    const int n = c.n, on = prev_n_;
+    reserve(c);
+    auto col = c.colour;
+    auto cb = c.body;
+    auto key = c.key;
+    auto pr = priority;
+    auto ok = prev_key_;
+    auto ob = prev_body_;
+    auto oc = prev_colour_;
+    auto st = inc.start, li = inc.list;
+    auto flags = b.flags;
+    auto movable = [&](int body) { return body >= 0 && !(flags(body) & kFixed); };
+    auto above = [&](unsigned long long pj, long long kj, unsigned long long pk, long long kk) {
+      return pj > pk || (pj == pk && kj > kk);  // keys are sorted: the index order of run()
+    };
+    state_.assign(n, 0);  // 0: as it was, 1: to recolour, 2: done
+    queue_.clear();
+    auto below_first = [&](int j, int k) { return above(pr(k), key(k), pr(j), key(j)); };
+    auto push = [&](int j) {
+      if (state_[j]) return;
+      state_[j] = 1;
+      queue_.push_back(j);
+      std::push_heap(queue_.begin(), queue_.end(), below_first);
+    };
+    gone_.clear();
+    for (int k = 0, o = 0; k < n; ++k) {  // both key lists are sorted
+      pr(k) = contact_priority(key(k));
+      while (o < on && ok(o) < key(k)) gone_.push_back(o++);
+      col(k) = (o < on && ok(o) == key(k)) ? oc(o++) : -1;
+      if (k == n - 1)
+        while (o < on) gone_.push_back(o++);
+    }
+    const size_t budget = size_t(n / 4);
+    for (int k = 0; k < n; ++k)
+      if (col(k) < 0) push(k);
+    for (int o : gone_) {
+      const unsigned long long po = contact_priority(ok(o));
+      for (int side = 0; side < 2; ++side) {
+        const int bd = ob(o, side);
+        if (!movable(bd)) continue;
+        for (int e = st(bd); e < st(bd + 1); ++e)
+          if (above(po, ok(o), pr(li(e)), key(li(e)))) push(li(e));
+      }
+      if (queue_.size() > budget) return false;
+    }
+    size_t touched = queue_.size();
+    while (!queue_.empty()) {  // highest priority first: its higher neighbours are final
+      std::pop_heap(queue_.begin(), queue_.end(), below_first);
+      const int k = queue_.back();
+      queue_.pop_back();
+      state_[k] = 2;
+      unsigned long long used = 0;
+      bool wide = false;
+      for (int side = 0; side < 2; ++side) {
+        const int bd = cb(k, side);
+        if (!movable(bd)) continue;
+        for (int e = st(bd); e < st(bd + 1); ++e) {
+          const int j = li(e);
+          if (j == k || !above(pr(j), key(j), pr(k), key(k))) continue;
+          if (col(j) < 64) used |= 1ull << col(j);
+          else wide = true;
+        }
+      }
+      int pick = 0;
+      while (pick < 64 && (used >> pick & 1ull)) ++pick;
+      if (pick == 64 && wide) pick = first_free_above(k, b, c, inc);
+      if (pick == col(k)) continue;  // a new contact has none yet
+      col(k) = pick;
+      for (int side = 0; side < 2; ++side) {
+        const int bd = cb(k, side);
+        if (!movable(bd)) continue;
+        for (int e = st(bd); e < st(bd + 1); ++e)
+          if (li(e) != k && !above(pr(li(e)), key(li(e)), pr(k), key(k)) && !state_[li(e)]) {
+            push(li(e));
+            ++touched;
+          }
+      }
+      if (touched > budget) return false;
+    }
+    int top = -1;
+    for (int k = 0; k < n; ++k) top = std::max(top, col(k));
+    ncolours = fresh_colours_ = top + 1;
+    group(c);
+    remember(c);
+    return true;
   }
 
   // The last colouring by key (sorted), part of the checkpoint: an incremental colouring
@@ -194,16 +297,47 @@ struct Colouring {
   int_v prev_colour_;
   int prev_n_ = 0;
   int fresh_colours_ = 0;  // colours of the last colouring from scratch
+  bool prev_fresh_ = false;  // the last colouring was from scratch and prev_body_ holds its bodies
 
  private:
+  int2_v prev_body_;
+  std::vector<char> state_;  // refresh(): per contact
+  std::vector<int> queue_, gone_;
+
+  void reserve(const Contacts& c) {
+    if (int(next.extent(0)) < c.n) {
+      next = int_v("Colouring::next", c.capacity);
+      priority = Kokkos::View<unsigned long long*, device_t>("Colouring::priority", c.capacity);
+    }
+  }
+
+  // The smallest colour from 64 up that no neighbour of higher priority than k has.
+  int first_free_above(int k, const Bodies& b, const Contacts& c, const Incidence& inc) const {
+    for (int pick = 64;; ++pick) {
+      bool taken = false;
+      for (int side = 0; side < 2 && !taken; ++side) {
+        const int bd = c.body(k, side);
+        if (bd < 0 || (b.flags(bd) & kFixed)) continue;
+        for (int e = inc.start(bd); e < inc.start(bd + 1) && !taken; ++e) {
+          const int j = inc.list(e);
+          taken = j != k && c.colour(j) == pick &&
+                  (priority(j) > priority(k) || (priority(j) == priority(k) && c.key(j) > c.key(k)));
+        }
+      }
+      if (!taken) return pick;
+    }
+  }
+
   void remember(const Contacts& c) {
     if (int(prev_key_.extent(0)) < c.n) {
       prev_key_ = key_v("Colouring::prev_key", c.capacity);
       prev_colour_ = int_v("Colouring::prev_colour", c.capacity);
     }
+    if (int(prev_body_.extent(0)) < c.n) prev_body_ = int2_v("Colouring::prev_body", c.capacity);
     auto r = Kokkos::make_pair(0, c.n);
     Kokkos::deep_copy(Kokkos::subview(prev_key_, r), Kokkos::subview(c.key, r));
     Kokkos::deep_copy(Kokkos::subview(prev_colour_, r), Kokkos::subview(c.colour, r));
+    Kokkos::deep_copy(Kokkos::subview(prev_body_, r, Kokkos::ALL), Kokkos::subview(c.body, r, Kokkos::ALL));
     prev_n_ = c.n;
   }
 

@@ -371,7 +371,7 @@ inline void Nscd::colour(const Bodies& b, const Contacts& c, bool incremental) {
   colours_valid_ = true;
   // Persisting contacts keep their colours while the colour count stays within a
   // quarter of a fresh colouring's (more colours: more launches, smaller colours).
-  colouring.run(b, c, inc, incremental);
+  if (incremental || !keep_colours || !colouring.refresh(b, c, inc)) colouring.run(b, c, inc, incremental);
   if (incremental && 4 * colouring.ncolours > 5 * colouring.fresh_colours_ + 8) colouring.run(b, c, inc, false);
   // Only the ncolours + 1 offsets cross to the host, into a vector kept across steps.
   colour_lo_.resize(colouring.ncolours + 1);

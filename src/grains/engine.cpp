@@ -88,6 +88,7 @@ void Engine::build(const std::vector<BodySpec>& specs, const std::vector<Segment
   contacts = Contacts();
   neighbours_.invalidate();
   warm.n = 0;
+  nscd_.keep_colours = false;  // other bodies: no colouring derived from the last
   refresh_disks(bodies, disks);
 }
 

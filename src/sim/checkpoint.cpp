@@ -37,6 +37,7 @@ void load_engine_state(h5::File& f, Engine& e) {
   e.warm.impulse = f.read_view<vec2_v>("warm_impulse", "Engine::old_impulse");
   auto& col = e.colouring();
   col.prev_n_ = 0;  // checkpoints written before incremental colours: colour afresh
+  col.prev_fresh_ = false;  // nor the bodies that Colouring::refresh needs
   if (f.exists("colour_key")) {
     col.prev_n_ = int(f.attr_num("colour_n"));
     col.fresh_colours_ = int(f.attr_num("colour_fresh"));

@@ -279,6 +279,35 @@ TEST(Colour, IncrementalKeepsOldColoursAndIsGreedyForTheNew) {
   expect_colours(c, scene.col, greedy_colours(scene.e, c, preset));
 }
 
+// Refresh: from the last colouring from scratch of the same bodies, the colouring from
+// scratch of the new contacts, bit for bit, recolouring only what changed.
+bool refreshed(ColouredScene& scene, const std::vector<BodySpec>& b) {
+  scene.e.build(b, {{-1, 0, 1, 0, 1, false}});
+  Detector det;
+  det.run(scene.e.bodies, scene.e.disks, scene.e.segments, scene.e.materials, 0.002, scene.c);
+  Incidence inc;
+  inc.build(scene.e.bodies.n, scene.c);
+  return scene.col.refresh(scene.e.bodies, scene.c, inc);
+}
+
+TEST(Colour, RefreshIsTheColouringFromScratch) {
+  ColouredScene scene(random_lines());
+  const int before = scene.c.n;
+  // Every 40th grain moved by 1 mm: contacts appear, go and persist.
+  auto few = random_lines();
+  for (size_t i = 0; i < few.size(); i += 40) few[i].x += 0.001;
+  ASSERT_TRUE(refreshed(scene, few));
+  EXPECT_NE(scene.c.n, before);
+  expect_colours(scene.c, scene.col, greedy_colours(scene.e, scene.c, std::vector<int>(scene.c.n, -1)));
+  // Derived from a refreshed colouring (the grains back) it is still the one from scratch.
+  ASSERT_TRUE(refreshed(scene, random_lines()));
+  EXPECT_EQ(scene.c.n, before);
+  expect_colours(scene.c, scene.col, greedy_colours(scene.e, scene.c, std::vector<int>(scene.c.n, -1)));
+  // After an incremental colouring there is none from scratch to derive from.
+  scene.recolour(few, true);
+  EXPECT_FALSE(refreshed(scene, random_lines()));
+}
+
 // A body with more contacts than the 64-bit colour mask: the search beyond the mask.
 TEST(Colour, BeyondSixtyFourColoursIsStillGreedy) {
   std::vector<BodySpec> b{test::line(0.2, 0.1, 50, 0.004)};  // 50 disks, x from about 0.004 to 0.4
