@@ -27,7 +27,7 @@ with h5py.File(f"{run}/sample.h5", "r") as f:
 order = sum(math.cos(2 * t) for t in theta) / len(theta)
 row = dict(deck=deck, variant=variant, seed=seed, threads=threads, sets=sets, grains=int(s["grains"]),
            porosity=s["sample.porosity"], H0=s.get("column.H0", float("nan")), order=order,
-           prep_wall=sum(v["wall"] for v in stages.values()))
+           prep_wall=sum(v["wall"] for v in stages.values()), sample_hash=s.get("sample.state_hash", ""))
 prev = 0.0
 for name in ("deposit", "settle_frozen", "settle_free"):
     st = stages.get(name, dict(t=float("nan"), ke=float("nan"), steps=0, wall=float("nan")))
