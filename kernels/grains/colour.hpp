@@ -333,11 +333,13 @@ struct Colouring {
       prev_key_ = key_v("Colouring::prev_key", c.capacity);
       prev_colour_ = int_v("Colouring::prev_colour", c.capacity);
     }
-    if (int(prev_body_.extent(0)) < c.n) prev_body_ = int2_v("Colouring::prev_body", c.capacity);
     auto r = Kokkos::make_pair(0, c.n);
     Kokkos::deep_copy(Kokkos::subview(prev_key_, r), Kokkos::subview(c.key, r));
     Kokkos::deep_copy(Kokkos::subview(prev_colour_, r), Kokkos::subview(c.colour, r));
-    Kokkos::deep_copy(Kokkos::subview(prev_body_, r, Kokkos::ALL), Kokkos::subview(c.body, r, Kokkos::ALL));
+    if (kHostExec && prev_fresh_) {  // only refresh() reads the bodies, and only after this
+      if (int(prev_body_.extent(0)) < c.n) prev_body_ = int2_v("Colouring::prev_body", c.capacity);
+      Kokkos::deep_copy(Kokkos::subview(prev_body_, r, Kokkos::ALL), Kokkos::subview(c.body, r, Kokkos::ALL));
+    }
     prev_n_ = c.n;
   }
 
