@@ -7,31 +7,38 @@
 # Each runs REPEATS times (default 3) and the median wall counts. Prints and writes
 # perf/results/fluid_collapse.csv: median wall of the run, of the start-up (one step), the
 # stepping wall per step, Newton and Krylov iterations, and the largest fluid
-# speed at the end (the variants agree to the solver tolerances, not bit for bit).
-#   perf/fluid/run_collapse_fluid.sh [DECK ...]
-#   (default inputs/immersed_small/column_a4.yaml inputs/immersed/column_a1.yaml)
+# speed at the end (the variants agree to the solver tolerances, not bit for bit). The
+# _nl1e-4 variants end a step's Newton iterations at a residual reduction of 1e-4 instead
+# of the decks' 1e-6 (one solve a step instead of two where the first already reaches it).
+#   [VARIANTS=regex] [CSV=file] perf/fluid/run_collapse_fluid.sh [DECK ...]
+#   (default inputs/immersed_small/column_a4.yaml inputs/immersed/column_a1.yaml; VARIANTS
+#   picks variants by name, the start-up one always runs)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 talus=${TALUS:-$root/build/talus}
 steps=${STEPS:-300}
 repeats=${REPEATS:-3}
 out=${OUT:-$root/out/fluid_collapse}
-csv=$root/perf/results/fluid_collapse.csv
+csv=${CSV:-$root/perf/results/fluid_collapse.csv}
+pick=${VARIANTS:-.}
 decks=${*:-"inputs/immersed_small/column_a4.yaml inputs/immersed/column_a1.yaml"}
 export OMP_PROC_BIND=false OMP_NUM_THREADS=1
 mkdir -p "$out"
 variants=("start|run/max_steps=1"
           "klu2_fresh|fluid/solver=klu2 fluid/direct/refresh_every=1"
           "klu2_kept|fluid/solver=klu2"
+          "klu2_kept_nl1e-4|fluid/solver=klu2 fluid/nonlinear/tol=1e-4"
           "belos_riluk|fluid/solver=belos fluid/preconditioner=RILUK"
           "belos_klu2_lag5|fluid/solver=belos fluid/preconditioner=KLU2 fluid/direct/lag=5"
           "belos_klu2_lag20|fluid/solver=belos fluid/preconditioner=KLU2 fluid/direct/lag=20"
+          "belos_klu2_lag20_nl1e-4|fluid/solver=belos fluid/preconditioner=KLU2 fluid/direct/lag=20 fluid/nonlinear/tol=1e-4"
           "belos_klu2_lag50|fluid/solver=belos fluid/preconditioner=KLU2 fluid/direct/lag=50")
 echo "deck,variant,steps,wall_s,stepping_ms_per_step,newton_iterations,linear_iterations,linear_per_newton,max_fluid_speed" > "$csv.tmp"
 for deck in $decks; do
   start=0
   for v in "${variants[@]}"; do
     name=${v%%|*}
+    [ "$name" = start ] || [[ "$name" =~ $pick ]] || continue
     args=(--set run/snapshot_every=0 --set run/max_steps=$steps --set "column/sample_dir=$root/out/samples")
     for kv in ${v#*|}; do args+=(--set "$kv"); done
     run=$out/$(basename "$deck" .yaml)_$name

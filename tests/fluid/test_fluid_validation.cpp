@@ -281,3 +281,43 @@ TEST(FluidValidation, LaggedDirectPreconditionerGivesTheSameFlow) {
   }
   expect_same_flow(u[0], u[1]);
 }
+
+// fluid/nonlinear/tol is a relative residual reduction; the decks choose it from the error
+// it leaves in the flow, so that error must follow it: the impulsively started Re = 100
+// cavity, 5 steps of 0.05 with the step's Jacobian reused (the decks' chord iteration),
+// against the same run converged to 1e-10. Measured: 1e-5 and 1e-3 leave 1.8e-7 and 8.7e-6
+// of the lid speed with 17 and 11 solves (1e-10: 36). Asserted: under 0.1 tol, and fewer
+// solves at 1e-3 than at 1e-5 than at 1e-10. Seen failing with the stop planted to end after
+// one solve whatever the residual, and with it taken against the last iterate's residual
+// instead of the step's first.
+TEST(FluidValidation, NewtonToleranceBoundsTheFlowError) {
+  const double tols[] = {1e-10, 1e-5, 1e-3};
+  std::vector<double> u[3];
+  int solves[3] = {0, 0, 0};
+  for (int t = 0; t < 3; ++t) {
+    FluidConfig c = cavity_from_rest();
+    c.nl_rtol = tols[t];
+    c.nl_atol = 0.0;
+    FluidSolver s(c, MPI_COMM_WORLD);
+    for (int k = 0; k < 5; ++k) {
+      auto st = s.step(0.05);
+      ASSERT_TRUE(st.converged) << "tol " << tols[t] << " step " << k;
+      ASSERT_LE(st.residual, tols[t] * st.residual0);
+      solves[t] += st.iterations;
+    }
+    u[t] = s.gather_solution();
+  }
+  double umax = 0;
+  for (size_t i = 0; i < u[0].size(); i += 3) umax = std::max(umax, std::hypot(u[0][i], u[0][i + 1]));
+  ASSERT_GT(umax, 0.5);  // the lid moves at 1
+  for (int t = 1; t < 3; ++t) {
+    double du = 0;
+    for (size_t i = 0; i < u[0].size(); i += 3)
+      du = std::max({du, std::abs(u[t][i] - u[0][i]), std::abs(u[t][i + 1] - u[0][i + 1])});
+    if (world_rank() == 0)
+      std::printf("[ fluid    ] tol %.0e: %d solves (1e-10: %d), flow error %.2e of the lid speed\n",
+                  tols[t], solves[t], solves[0], du / umax);
+    EXPECT_LT(du, 0.1 * tols[t] * umax) << "tol " << tols[t];
+    EXPECT_LT(solves[t], solves[t - 1]) << "tol " << tols[t];
+  }
+}
