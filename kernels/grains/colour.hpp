@@ -102,7 +102,7 @@ struct Colouring {
     const int on = keep ? prev_n_ : 0;
     Kokkos::parallel_for("Colouring::init", range_t(0, n), KOKKOS_LAMBDA(int k) {
       pr(k) = contact_priority(key(k));
-      const int lo = lower_bound(ok, on, key(k));  // the previous keys are sorted
+      const int lo = lower_bound_near(ok, on, key(k), int((long long)k * on / n));  // both sorted
       col(k) = (lo < on && ok(lo) == key(k)) ? oc(lo) : -1;
     });
     // Only the contacts still to colour read their neighbours: the graph is built for them.

@@ -138,12 +138,12 @@ int Engine::warm_start(double dt) {
   }
   auto key = contacts.key, ok = warm.key;
   auto oR = warm.impulse;
-  const int on = warm.n;
+  const int on = warm.n, n = contacts.n;
   const double scale = dt / warm.dt;
   int hits = 0;
-  Kokkos::parallel_reduce("Engine::warm_start", range_t(0, contacts.n), KOKKOS_LAMBDA(int k, int& nhit) {
+  Kokkos::parallel_reduce("Engine::warm_start", range_t(0, n), KOKKOS_LAMBDA(int k, int& nhit) {
     const long long want = key(k);
-    const int lo = lower_bound(ok, on, want);
+    const int lo = lower_bound_near(ok, on, want, int((long long)k * on / n));
     bool hit = lo < on && ok(lo) == want;
     R(k, 0) = hit ? scale * oR(lo, 0) : 0.0;
     R(k, 1) = hit ? scale * oR(lo, 1) : 0.0;

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "helpers.hpp"
+#include "kernels/common/search.hpp"
 #include "kernels/grains/detect.hpp"
 #include "kernels/grains/neighbours.hpp"
 #include "kernels/grains/nscd.hpp"
@@ -62,6 +63,52 @@ std::vector<BodySpec> scattered_lines(Lcg& rnd) {
   std::vector<BodySpec> b;
   for (int i = 0; i < 400; ++i) b.push_back(test::line(rnd() * 0.2, rnd() * 0.2, 1 + i % 3, 0.004 + 0.002 * rnd(), 6.3 * rnd()));
   return b;
+}
+
+// The warm start and the kept colours find each contact's key in the last sub-step's
+// sorted list from a guess: the index must be std::lower_bound's for every key (present,
+// absent, below and above all) and every guess, in and out of range. Run on the device.
+TEST(Search, LowerBoundNearIsTheLowerBoundFromAnyGuess) {
+  Lcg rnd{11};
+  for (int n : {0, 1, 2, 3, 17, 256, 1000}) {
+    std::vector<long long> keys;
+    long long k = -5;
+    for (int i = 0; i < n; ++i) keys.push_back(k += 1 + int(rnd() * 4));
+    std::vector<long long> wants{-100, keys.empty() ? 0 : keys.back() + 7};
+    for (long long w = -6; w <= k + 1; ++w) wants.push_back(w);
+    std::vector<int> guesses{-3, 0, n / 2, n - 1, n, n + 4};
+    for (int i = 0; i < 20; ++i) guesses.push_back(int(rnd() * n));
+    key_v kv("keys", std::max(n, 1)), wv("wants", wants.size());
+    int_v gv("guesses", guesses.size()), expect("expect", wants.size());
+    auto kh = Kokkos::create_mirror_view(kv);
+    auto wh = Kokkos::create_mirror_view(wv);
+    auto gh = Kokkos::create_mirror_view(gv);
+    auto eh = Kokkos::create_mirror_view(expect);
+    for (int i = 0; i < n; ++i) kh(i) = keys[i];
+    for (size_t i = 0; i < wants.size(); ++i) {
+      wh(i) = wants[i];
+      eh(i) = int(std::lower_bound(keys.begin(), keys.end(), wants[i]) - keys.begin());
+    }
+    for (size_t i = 0; i < guesses.size(); ++i) gh(i) = guesses[i];
+    Kokkos::deep_copy(kv, kh);
+    Kokkos::deep_copy(wv, wh);
+    Kokkos::deep_copy(gv, gh);
+    Kokkos::deep_copy(expect, eh);
+    const int ng = int(guesses.size());
+    int wrong = 0, wrong_plain = 0;
+    Kokkos::parallel_reduce(
+        "Search::lower_bound_near", range_t(0, int(wants.size()) * ng),
+        KOKKOS_LAMBDA(int t, int& bad) {
+          const int w = t / ng;
+          bad += lower_bound_near(kv, n, wv(w), gv(t % ng)) != expect(w);
+        },
+        wrong);
+    Kokkos::parallel_reduce(
+        "Search::lower_bound", range_t(0, int(wants.size())),
+        KOKKOS_LAMBDA(int w, int& bad) { bad += lower_bound(kv, n, wv(w)) != expect(w); }, wrong_plain);
+    EXPECT_EQ(wrong, 0) << "n = " << n;
+    EXPECT_EQ(wrong_plain, 0) << "n = " << n;
+  }
 }
 
 TEST(Detect, MatchesBruteForceAndIsSorted) {
