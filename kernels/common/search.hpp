@@ -1,7 +1,8 @@
 #pragma once
-// Lower bound in a sorted key array without data-dependent branches: the contact lists
-// of two sub-steps are searched for every contact (warm start, kept colours), and a
-// branchy binary search mispredicts about half of its steps.
+// Lower bounds in a sorted key array: the contact lists of two sub-steps are searched for
+// every contact (warm start, kept colours). The binary search has no data-dependent
+// branches (a branchy one mispredicts about half of its steps); the search from a guess
+// branches only while it brackets the key, a few steps.
 #include "kernels/types.hpp"
 
 namespace talus {

@@ -12,15 +12,18 @@
 # of the decks' 1e-6 (one solve a step instead of two where the first already reaches it).
 #   [VARIANTS=regex] [CSV=file] perf/fluid/run_collapse_fluid.sh [DECK ...]
 #   (default inputs/immersed_small/column_a4.yaml inputs/immersed/column_a1.yaml; VARIANTS
-#   picks variants by name, the start-up one always runs)
+#   picks variants by an extended regex on the name, matched anywhere: anchor it, ^...$; the
+#   start-up one always runs)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 talus=${TALUS:-$root/build/talus}
 steps=${STEPS:-300}
 repeats=${REPEATS:-3}
 out=${OUT:-$root/out/fluid_collapse}
-csv=${CSV:-$root/perf/results/fluid_collapse.csv}
 pick=${VARIANTS:-.}
+# A subset of the variants does not overwrite the full table unless CSV says so.
+default_csv=fluid_collapse.csv; [ -n "${VARIANTS:-}" ] && default_csv=fluid_collapse_subset.csv
+csv=${CSV:-$root/perf/results/$default_csv}
 decks=${*:-"inputs/immersed_small/column_a4.yaml inputs/immersed/column_a1.yaml"}
 export OMP_PROC_BIND=false OMP_NUM_THREADS=1
 mkdir -p "$out"

@@ -65,15 +65,32 @@ std::vector<BodySpec> scattered_lines(Lcg& rnd) {
   return b;
 }
 
+// Wrong answers of lower_bound_near over every (want, guess) pair, or of lower_bound over
+// every want (near false), against std::lower_bound's indices in expect. A free function:
+// nvcc takes no device lambda inside a test body (a private member function).
+int count_wrong(const key_v& kv, int n, const key_v& wv, const int_v& gv, const int_v& expect, bool near) {
+  const int nw = int(wv.extent(0)), ng = near ? int(gv.extent(0)) : 1;
+  int wrong = 0;
+  Kokkos::parallel_reduce(
+      "Search::count_wrong", range_t(0, nw * ng),
+      KOKKOS_LAMBDA(int t, int& bad) {
+        const int w = t / ng;
+        const int got = near ? lower_bound_near(kv, n, wv(w), gv(t % ng)) : lower_bound(kv, n, wv(w));
+        bad += got != expect(w);
+      },
+      wrong);
+  return wrong;
+}
+
 // The warm start and the kept colours find each contact's key in the last sub-step's
 // sorted list from a guess: the index must be std::lower_bound's for every key (present,
-// absent, below and above all) and every guess, in and out of range. Run on the device.
+// repeated, absent, below and above all) and every guess, in and out of range.
 TEST(Search, LowerBoundNearIsTheLowerBoundFromAnyGuess) {
   Lcg rnd{11};
   for (int n : {0, 1, 2, 3, 17, 256, 1000}) {
     std::vector<long long> keys;
     long long k = -5;
-    for (int i = 0; i < n; ++i) keys.push_back(k += 1 + int(rnd() * 4));
+    for (int i = 0; i < n; ++i) keys.push_back(k += int(rnd() * 4));  // gaps 0-3: repeats too
     std::vector<long long> wants{-100, keys.empty() ? 0 : keys.back() + 7};
     for (long long w = -6; w <= k + 1; ++w) wants.push_back(w);
     std::vector<int> guesses{-3, 0, n / 2, n - 1, n, n + 4};
@@ -94,20 +111,8 @@ TEST(Search, LowerBoundNearIsTheLowerBoundFromAnyGuess) {
     Kokkos::deep_copy(wv, wh);
     Kokkos::deep_copy(gv, gh);
     Kokkos::deep_copy(expect, eh);
-    const int ng = int(guesses.size());
-    int wrong = 0, wrong_plain = 0;
-    Kokkos::parallel_reduce(
-        "Search::lower_bound_near", range_t(0, int(wants.size()) * ng),
-        KOKKOS_LAMBDA(int t, int& bad) {
-          const int w = t / ng;
-          bad += lower_bound_near(kv, n, wv(w), gv(t % ng)) != expect(w);
-        },
-        wrong);
-    Kokkos::parallel_reduce(
-        "Search::lower_bound", range_t(0, int(wants.size())),
-        KOKKOS_LAMBDA(int w, int& bad) { bad += lower_bound(kv, n, wv(w)) != expect(w); }, wrong_plain);
-    EXPECT_EQ(wrong, 0) << "n = " << n;
-    EXPECT_EQ(wrong_plain, 0) << "n = " << n;
+    EXPECT_EQ(count_wrong(kv, n, wv, gv, expect, true), 0) << "n = " << n;
+    EXPECT_EQ(count_wrong(kv, n, wv, gv, expect, false), 0) << "n = " << n;
   }
 }
 
