@@ -19,7 +19,9 @@ set(hashes state_hash)
 # checkpoint forgets restarts from 0 and the resumed summary differs.
 list(APPEND hashes nscd.total_iterations nscd.mean_iterations nscd.max_iterations_seen nscd.max_penetration
      nscd.max_contacts nscd.splits nscd.unconverged_steps nscd.cycles nscd.projected_contacts
-     nscd.worst_unconverged_error nscd.max_overlap removal.grains removal.mass removal.energy)
+     nscd.worst_unconverged_error nscd.max_overlap removal.grains removal.mass removal.energy
+     # A resumed run builds what the uninterrupted one did (no second engine, mesh or solver).
+     model.grain_engines model.meshes model.fluid_solvers model.couplers)
 if(FLUID)
   list(APPEND hashes fluid.state_hash)
 endif()

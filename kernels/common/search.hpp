@@ -50,4 +50,11 @@ KOKKOS_INLINE_FUNCTION int lower_bound_near(const key_v& keys, int n, long long 
   return lower_bound(keys, lo + 1, hi - lo - 1, want);
 }
 
+// Contact k (key want) of a sorted list of n, looked up in the last sub-step's sorted list
+// of on keys from its proportional place: its index there, or -1 if it is new.
+KOKKOS_INLINE_FUNCTION int find_previous(const key_v& old_keys, int on, long long want, int k, int n) {
+  const int lo = lower_bound_near(old_keys, on, want, int((long long)k * on / n));
+  return lo < on && old_keys(lo) == want ? lo : -1;
+}
+
 }  // namespace talus

@@ -102,8 +102,8 @@ struct Colouring {
     const int on = keep ? prev_n_ : 0;
     Kokkos::parallel_for("Colouring::init", range_t(0, n), KOKKOS_LAMBDA(int k) {
       pr(k) = contact_priority(key(k));
-      const int lo = lower_bound_near(ok, on, key(k), int((long long)k * on / n));  // both sorted
-      col(k) = (lo < on && ok(lo) == key(k)) ? oc(lo) : -1;
+      const int old = find_previous(ok, on, key(k), k, n);  // both lists sorted
+      col(k) = old >= 0 ? oc(old) : -1;
     });
     // Only the contacts still to colour read their neighbours: the graph is built for them.
     build_graph(b, c, inc);

@@ -142,11 +142,10 @@ int Engine::warm_start(double dt) {
   const double scale = dt / warm.dt;
   int hits = 0;
   Kokkos::parallel_reduce("Engine::warm_start", range_t(0, n), KOKKOS_LAMBDA(int k, int& nhit) {
-    const long long want = key(k);
-    const int lo = lower_bound_near(ok, on, want, int((long long)k * on / n));
-    bool hit = lo < on && ok(lo) == want;
-    R(k, 0) = hit ? scale * oR(lo, 0) : 0.0;
-    R(k, 1) = hit ? scale * oR(lo, 1) : 0.0;
+    const int old = find_previous(ok, on, key(k), k, n);
+    const bool hit = old >= 0;
+    R(k, 0) = hit ? scale * oR(old, 0) : 0.0;
+    R(k, 1) = hit ? scale * oR(old, 1) : 0.0;
     nhit += hit;
   }, hits);
   return hits;

@@ -116,6 +116,49 @@ TEST(Search, LowerBoundNearIsTheLowerBoundFromAnyGuess) {
   }
 }
 
+// Contacts of the new sorted list not at their old place, or not found (a kept contact
+// reported new, a new one given an old index): find_previous against std::lower_bound.
+int count_misplaced(const key_v& old_keys, int on, const key_v& keys, int n, const int_v& expect) {
+  int wrong = 0;
+  Kokkos::parallel_reduce(
+      "Search::count_misplaced", range_t(0, n),
+      KOKKOS_LAMBDA(int k, int& bad) { bad += find_previous(old_keys, on, keys(k), k, n) != expect(k); }, wrong);
+  return wrong;
+}
+
+// Two sub-steps' contact lists (unique sorted keys) differ by contacts made and broken,
+// a few or most: every new contact finds its old index, and a new contact finds none.
+TEST(Search, FindPreviousFindsKeptContactsOnly) {
+  Lcg rnd{5};
+  for (int on : {0, 1, 40, 3000})
+    for (double kept : {0.0, 0.5, 0.98}) {
+      std::vector<long long> old_keys, keys;
+      long long k = 0;
+      for (int i = 0; i < on; ++i) {
+        old_keys.push_back(k += 1 + int(rnd() * 3));
+        if (rnd() < kept) keys.push_back(k);
+        if (rnd() < 0.1) keys.push_back(++k);  // made in between: absent from the old list
+      }
+      for (int i = 0; i < 5; ++i) keys.push_back(k += 2);  // made beyond the old list's end
+      const int n = int(keys.size());
+      key_v ov("old", std::max(on, 1)), kv("keys", n);
+      int_v expect("expect", n);
+      auto oh = Kokkos::create_mirror_view(ov);
+      auto kh = Kokkos::create_mirror_view(kv);
+      auto eh = Kokkos::create_mirror_view(expect);
+      for (int i = 0; i < on; ++i) oh(i) = old_keys[i];
+      for (int i = 0; i < n; ++i) {
+        kh(i) = keys[i];
+        auto it = std::lower_bound(old_keys.begin(), old_keys.end(), keys[i]);
+        eh(i) = it != old_keys.end() && *it == keys[i] ? int(it - old_keys.begin()) : -1;
+      }
+      Kokkos::deep_copy(ov, oh);
+      Kokkos::deep_copy(kv, kh);
+      Kokkos::deep_copy(expect, eh);
+      EXPECT_EQ(count_misplaced(ov, on, kv, n, expect), 0) << "old " << on << " kept " << kept;
+    }
+}
+
 TEST(Detect, MatchesBruteForceAndIsSorted) {
   Lcg rnd{7};
   std::vector<BodySpec> b = scattered_lines(rnd);

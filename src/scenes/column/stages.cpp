@@ -184,11 +184,13 @@ void resume_collapse(ColumnRun& run) {
   if (!std::filesystem::exists(sim.out.path("sample.h5")))
     throw std::runtime_error("restart in the collapse needs " + sim.out.path("sample.h5") +
                              " (the released column, written at the release): rerun the deck");
-  Engine tmp(sim.engine.settings);
-  tmp.build(load_sample(sim.out.path("sample.h5"), sim.deck.num("physics/density")), box(run.col));
-  auto ref = host_state(tmp);
-  run.x_release = ref.bx;
-  run.y_release = ref.by;
+  // The released centres are the sample's specs themselves: no second engine is built.
+  run.x_release.clear();
+  run.y_release.clear();
+  for (const BodySpec& b : load_sample(sim.out.path("sample.h5"), sim.deck.num("physics/density"))) {
+    run.x_release.push_back(b.x);
+    run.y_release.push_back(b.y);
+  }
 }
 
 void enter_collapse(ColumnRun& run, bool resumed) {
