@@ -187,6 +187,8 @@ void ImmersedFluid::summarise(Summary& s, double collapse_seconds) {
     s.set("fluid.klu_fresh", double(d->fresh));
     s.set("fluid.klu_refactors", double(d->refactors));
     s.set("fluid.klu_kept", double(d->kept));
+    s.set("fluid.klu_matrix_nonzeros", double(d->matrix_nonzeros));
+    s.set("fluid.klu_lu_nonzeros", double(d->lu_nonzeros));
   }
   s.set("fluid.exchange_seconds", exchange_seconds_);
   s.set("fluid.solve_seconds", solve_seconds_);

@@ -35,11 +35,12 @@ struct DirectSolver::Klu {
   KLU2::klu_numeric<double, int>* numeric = nullptr;
 };
 
-DirectSolver::DirectSolver(int refresh_every, bool lagged)
+DirectSolver::DirectSolver(int refresh_every, bool lagged, DirectOrdering ordering)
     : klu_(nullptr), refresh_every_(refresh_every), lagged_(lagged) {
   if (refresh_every_ < 1) throw std::invalid_argument("DirectSolver: refresh_every < 1");
   klu_ = new Klu;
   KLU2::klu_defaults<double, int>(&klu_->common);
+  klu_->common.ordering = ordering == DirectOrdering::Colamd ? 1 : 0;
 }
 
 DirectSolver::~DirectSolver() {
@@ -66,6 +67,7 @@ void DirectSolver::fresh(const double* vals) {
   KLU2::klu_rcond<double, int>(klu_->symbolic, klu_->numeric, &klu_->common);
   rcond_fresh_ = klu_->common.rcond;
   ++stats_.fresh;
+  stats_.lu_nonzeros = (long long)klu_->numeric->lnz + klu_->numeric->unz + klu_->numeric->nzoff;
 }
 
 void DirectSolver::update(int n, const int* row_ptr, const int* cols, const double* vals) {
@@ -75,6 +77,7 @@ void DirectSolver::update(int n, const int* row_ptr, const int* cols, const doub
     n_ = n;
     row_ptr_.assign(row_ptr, row_ptr + n + 1);
     cols_.assign(cols, cols + row_ptr[n]);
+    stats_.matrix_nonzeros = row_ptr[n];
     klu_->symbolic = KLU2::klu_analyze<double, int>(n, row_ptr_.data(), cols_.data(), &klu_->common);
     if (!klu_->symbolic) throw std::runtime_error("KLU2: symbolic analysis failed");
   } else if (n != n_ || row_ptr[n] != row_ptr_[n]) {

@@ -19,11 +19,16 @@ struct DirectStats {
   long fresh = 0;      // klu_factor calls (pivots chosen)
   long refactors = 0;  // klu_refactor calls (pivots kept; exact mode)
   long kept = 0;       // updates that kept the last factorisation (lagged mode)
+  long long matrix_nonzeros = 0;  // entries of the matrix factored
+  long long lu_nonzeros = 0;      // entries of L, U and the off-diagonal blocks (the fill)
 };
+
+// KLU2's fill-reducing ordering of the matrix (klu_common.ordering).
+enum class DirectOrdering { Amd, Colamd };
 
 class DirectSolver {
  public:
-  DirectSolver(int refresh_every, bool lagged);
+  DirectSolver(int refresh_every, bool lagged, DirectOrdering ordering = DirectOrdering::Amd);
   ~DirectSolver();
   DirectSolver(const DirectSolver&) = delete;
   DirectSolver& operator=(const DirectSolver&) = delete;

@@ -83,6 +83,7 @@ struct FluidConfig {
   std::string solver = "belos";          // belos | klu2
   int direct_refresh_every = 50;         // KLU2: fresh pivots every this many factorisations
   int direct_lag = 20;                   // KLU2 preconditioner: set-ups one factorisation serves
+  std::string direct_ordering = "amd";   // KLU2's fill-reducing ordering: amd or colamd
   std::string krylov = "GMRES";          // Belos solver name
   std::string preconditioner = "RILUK";  // Ifpack2 name, KLU2 or NONE
   Teuchos::ParameterList belos;

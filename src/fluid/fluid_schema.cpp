@@ -80,6 +80,8 @@ void fluid_schema(Schema& s) {
             "fluid/preconditioner KLU2: set-ups (time steps, with fluid/nonlinear/"
             "reuse_factorisation) that one factorisation serves before a fresh one",
             1, 1000000);
+  s.text("fluid/direct/ordering", "amd",
+         "KLU2's fill-reducing ordering (its fill: fluid.klu_lu_nonzeros in the summary)", {"amd", "colamd"});
 
   s.section("fluid/mesh", "gmsh mesh built on rank 0, or a .msh file");
   s.text("fluid/mesh/type", "rectangle", "geometry", {"rectangle", "channel_cylinder", "file"});
@@ -243,6 +245,7 @@ FluidConfig config_from_deck(const Deck& deck) {
   c.solver = deck.text("fluid/solver");
   c.direct_refresh_every = deck.integer("fluid/direct/refresh_every");
   c.direct_lag = deck.integer("fluid/direct/lag");
+  c.direct_ordering = deck.text("fluid/direct/ordering");
   c.krylov = deck.text("fluid/krylov");
   c.preconditioner = deck.text("fluid/preconditioner");
   if (deck.has("fluid/belos")) c.belos = deck.list("fluid/belos");

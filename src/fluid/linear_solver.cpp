@@ -81,7 +81,8 @@ LinearSolver::LinearSolver(const FluidConfig& cfg, Teuchos::RCP<crs_t> A) : impl
   if (impl_->uses_direct() && A->getComm()->getRank() == 0) {
     const bool lagged = cfg.solver != "klu2";
     impl_->direct.reset(
-        new DirectSolver(lagged ? cfg.direct_lag : cfg.direct_refresh_every, lagged));
+        new DirectSolver(lagged ? cfg.direct_lag : cfg.direct_refresh_every, lagged,
+                         cfg.direct_ordering == "colamd" ? DirectOrdering::Colamd : DirectOrdering::Amd));
   }
   if (cfg.solver == "klu2") return;
   if (cfg.solver != "belos") throw std::runtime_error("fluid/solver: unknown '" + cfg.solver + "'");

@@ -237,6 +237,10 @@ void run_case(const FluidConfig& cfg, Output* out, MPI_Comm comm) {
   sum.set("fluid.converged", converged ? 1.0 : 0.0);
   sum.set("fluid.assembly_seconds", assembly_s);
   sum.set("fluid.solve_seconds", solve_s);
+  if (const auto* d = s.direct_stats()) {
+    sum.set("fluid.klu_matrix_nonzeros", double(d->matrix_nonzeros));
+    sum.set("fluid.klu_lu_nonzeros", double(d->lu_nonzeros));
+  }
   if (assembly_s > 0) sum.set("fluid.assembly_elements_per_second", elements / assembly_s);
   const double re = cfg.density / cfg.viscosity;
   if (cfg.case_name == "cavity") {

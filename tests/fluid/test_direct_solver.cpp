@@ -134,3 +134,33 @@ TEST(DirectSolver, RestoredPivotsContinueBitForBit) {
   }
   EXPECT_EQ(resumed.stats().fresh, 1);  // step 6, as the whole run; the rebuild is not counted
 }
+
+// Both fill-reducing orderings (fluid/direct/ordering) on a 2D grid operator, the pattern
+// of a P1 mesh: each solves to round-off, the fill reported lies between the matrix's own
+// entries and a dense LU's, and the two orderings give different factors (the option
+// reaches KLU2: on the tanks COLAMD's fill is 1.2-1.6x AMD's, docs/coupling.md).
+TEST(DirectSolver, EachOrderingSolvesAndReportsItsFill) {
+  const int m = 24, n = m * m;
+  Crs a;
+  for (int i = 0; i < n; ++i) {
+    const int x = i % m, y = i / m;
+    std::vector<std::pair<int, double>> e;
+    if (y > 0) e.push_back({i - m, -1.0});
+    if (x > 0) e.push_back({i - 1, -1.2});
+    e.push_back({i, 4.5 + 0.1 * std::sin(1.7 * i)});
+    if (x + 1 < m) e.push_back({i + 1, -0.8});
+    if (y + 1 < m) e.push_back({i + m, -1.0});
+    a.add_row(e);
+  }
+  long long fill[2];
+  int k = 0;
+  for (auto ord : {talus::fluid::DirectOrdering::Amd, talus::fluid::DirectOrdering::Colamd}) {
+    DirectSolver s(10, false, ord);
+    EXPECT_LT(relative_residual(a, solve(s, a), rhs(a.n)), 1e-13);
+    EXPECT_EQ(s.stats().matrix_nonzeros, (long long)a.vals.size());
+    EXPECT_GE(s.stats().lu_nonzeros, (long long)a.vals.size());
+    EXPECT_LE(s.stats().lu_nonzeros, (long long)n * n);
+    fill[k++] = s.stats().lu_nonzeros;
+  }
+  EXPECT_NE(fill[0], fill[1]);
+}
