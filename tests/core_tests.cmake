@@ -74,6 +74,12 @@ talus_script_test(restart_equals_uninterrupted_options restart.cmake DEFS DECK=$
                   LABELS regression)
 talus_script_test(determinism_threads_incremental determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
                   "SETS=nscd/incremental_colours=true|nscd/active_set=true|nscd/max_iterations=200" LABELS physics regression)
+# Swept by bands (nscd/band_height, 2 mm: a grain's width): the groups depend on the
+# positions, not on the threads.
+talus_script_test(determinism_threads_bands determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
+                  "SETS=nscd/band_height=0.002" LABELS physics regression)
+talus_script_test(restart_equals_uninterrupted_bands restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
+                  "SETS=nscd/band_height=0.002" LABELS regression)
 
 # Runout grows with H0/L0 (two tiny columns).
 talus_script_test(runout_grows_with_aspect_ratio runout_trend.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml

@@ -76,6 +76,8 @@ struct Colouring {
   int_v next;            // colour chosen in the current round
   Kokkos::View<unsigned long long*, device_t> priority;
   int ncolours = 0;
+  double band_height = 0;  // sweep groups by band, then colour (group() below); 0: by colour
+  int groups = 0;          // sweep groups: colour_start has groups + 1 offsets
   int_v count_;
   int_v todo_, todo_next_, todo_offsets_;  // contacts still to colour, compacted each round
   int_v resume_;                            // where each one's scan of its neighbours goes on
@@ -87,7 +89,7 @@ struct Colouring {
   // themselves) and only the new ones are coloured, around them. The result depends
   // on the keys only, so it is the same for any thread count.
   void run(const Bodies& b, const Contacts& c, const Incidence& inc, bool keep = false) {
-    ncolours = 0;
+    ncolours = groups = 0;
     if (c.n == 0) {
       prev_n_ = 0;
       return;
@@ -188,7 +190,7 @@ struct Colouring {
     }
     if (!keep) fresh_colours_ = ncolours;
     prev_fresh_ = !keep;
-    group(c);
+    group(b, c);
     remember(c);
   }
 
@@ -286,7 +288,7 @@ struct Colouring {
     int top = -1;
     for (int k = 0; k < n; ++k) top = std::max(top, col(k));
     ncolours = fresh_colours_ = top + 1;
-    group(c);
+    group(b, c);
     remember(c);
     return true;
   }
@@ -378,26 +380,59 @@ struct Colouring {
     return total;
   }
 
-  // Contacts grouped by colour. The order inside a colour does not change the sweep.
-  void group(const Contacts& c) {
-    if (int(colour_start.extent(0)) < ncolours + 1) colour_start = int_v("Colouring::colour_start", ncolours + 1);
+  // Sweep groups: the contacts grouped by colour, or with band_height > 0 by horizontal band
+  // of the contact point (from the lowest up), then by colour. A colour's contacts in one band
+  // still share no body, so a group is swept in parallel as a colour is. Swept band by band
+  // (and back when reversed), the order follows gravity, where colours in priority order are
+  // scattered over the whole pile: the paper-scale collapses need fewer iterations so
+  // (docs/performance.md), though no order changes Gauss-Seidel's rate on a plain chain of
+  // disks. The order inside a group does not change the sweep. groups: their number
+  // (ncolours without bands; empty ones included).
+  static constexpr int kMaxBands = 4096;  // bounds the group offsets' size
+  void group(const Bodies& b, const Contacts& c) {
+    const int nc = ncolours;
+    int nb = 1;
+    double y0 = 0;
+    if (int(group_of_.extent(0)) < c.n) group_of_ = int_v("Colouring::group_of", c.n + c.n / 2 + 1);
+    auto q = b.q;
+    auto cb = c.body;
+    auto arm = c.arm_b;
+    if (band_height > 0 && c.n > 0) {
+      double y1 = 0;
+      Kokkos::parallel_reduce("Colouring::band_low", range_t(0, c.n), KOKKOS_LAMBDA(int k, double& m) {
+        const double y = q(cb(k, 1), 1) + arm(k, 1);
+        m = y < m ? y : m;
+      }, Kokkos::Min<double>(y0));
+      Kokkos::parallel_reduce("Colouring::band_high", range_t(0, c.n), KOKKOS_LAMBDA(int k, double& m) {
+        const double y = q(cb(k, 1), 1) + arm(k, 1);
+        m = y > m ? y : m;
+      }, Kokkos::Max<double>(y1));
+      nb = std::min(kMaxBands, int((y1 - y0) / band_height) + 1);
+    }
+    groups = nb * nc;
+    if (int(colour_start.extent(0)) < groups + 1) colour_start = int_v("Colouring::colour_start", groups + 1);
     if (int(order.extent(0)) < c.n) order = int_v("Colouring::order", c.n + c.n / 2 + 1);
-    if (int(count_.extent(0)) < ncolours) count_ = int_v("Colouring::count", 2 * ncolours);
+    if (int(count_.extent(0)) < groups) count_ = int_v("Colouring::count", 2 * groups);
     auto count = count_;
     Kokkos::deep_copy(count, 0);
     auto col = c.colour;
+    auto g = group_of_;
+    const double inv_h = band_height > 0 ? 1.0 / band_height : 0.0;
     Kokkos::parallel_for("Colouring::count", range_t(0, c.n), KOKKOS_LAMBDA(int k) {
-      Kokkos::atomic_increment(&count(col(k)));
+      int band = nb > 1 ? int((q(cb(k, 1), 1) + arm(k, 1) - y0) * inv_h) : 0;
+      band = band < 0 ? 0 : (band >= nb ? nb - 1 : band);
+      g(k) = band * nc + col(k);
+      Kokkos::atomic_increment(&count(g(k)));
     });
     auto cs = colour_start;
-    const int nc = ncolours;
-    exclusive_scan("Colouring::colour_offsets", nc, cs, KOKKOS_LAMBDA(int k) { return count(k); });
+    exclusive_scan("Colouring::colour_offsets", groups, cs, KOKKOS_LAMBDA(int k) { return count(k); });
     Kokkos::deep_copy(count, 0);
     auto ord = order;
     Kokkos::parallel_for("Colouring::group", range_t(0, c.n), KOKKOS_LAMBDA(int k) {
-      ord(cs(col(k)) + Kokkos::atomic_fetch_add(&count(col(k)), 1)) = k;
+      ord(cs(g(k)) + Kokkos::atomic_fetch_add(&count(g(k)), 1)) = k;
     });
   }
+  int_v group_of_;
 };
 
 }  // namespace talus

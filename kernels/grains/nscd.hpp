@@ -32,6 +32,7 @@ struct NscdOptions {
   int plateau_window = 0;         // stop when the change has not halved in this many iterations (0: off)
   bool fused = false;             // full iterations between checks in one launch
   bool incremental_colours = false;  // persisting contacts keep their colours
+  double band_height = 0;         // sweep band by band of this height (m), then by colour (0: by colour)
 };
 
 struct NscdStats {
@@ -162,7 +163,7 @@ inline void Nscd::gather(const Bodies& b, const Contacts& c) {
 // result is that of the launch, bit for bit.
 template <class F>
 void Nscd::for_colours(const std::vector<int>& lo, bool reverse, const char* label, const F& f) const {
-  const int nc = colouring.ncolours;
+  const int nc = colouring.groups;
   for (int i = 0; i < nc; ++i) {
     const int col = reverse ? nc - 1 - i : i;
     const int n = lo[col + 1] - lo[col];
@@ -259,7 +260,7 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
   if (gs && !colours_valid_) colour(b, c, opt.incremental_colours && keep_colours);
   if (gs) {
     st.colours = colouring.ncolours;
-    packed.reserve(c.n, b.n, colouring.ncolours);
+    packed.reserve(c.n, b.n, colouring.groups);
     packed.pack(c, colouring.order, dt);
     if (opt.active_set) Kokkos::deep_copy(packed.stamp, 0);
   }
@@ -281,7 +282,7 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
     bool full = !active || it == 1 || confirm;
     int n_active = c.n;
     if (!full) {
-      n_active = packed.compact(c.n, it, colouring.colour_start, colouring.ncolours, active_lo_);
+      n_active = packed.compact(c.n, it, colouring.colour_start, colouring.groups, active_lo_);
       if (n_active == 0) {  // nothing moved: confirm with a full sweep now
         full = true;
         confirm = true;
@@ -293,7 +294,7 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
       const int it1 = std::min(opt.max_iterations, (it + k - 1) / k * k);
       FusedIterations f{PackedSweep{packed.body, packed.data, packed.list, b.v, b.inv_mass, b.inv_inertia, b.reach,
                                     packed.stamp, omega, threshold, it, false, false},
-                        colouring.colour_start, colouring.ncolours, it, it1, b.n, opt.alternate, opt.alternate_after,
+                        colouring.colour_start, colouring.groups, it, it1, b.n, opt.alternate, opt.alternate_after,
                         true, v_prev};
       f.run();
       st.updates += double(c.n) * (it1 - it + 1);
@@ -369,15 +370,16 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
 
 inline void Nscd::colour(const Bodies& b, const Contacts& c, bool incremental) {
   colours_valid_ = true;
+  colouring.band_height = opt.band_height;
   // Persisting contacts keep their colours while the colour count stays within a
   // quarter of a fresh colouring's (more colours: more launches, smaller colours).
   if (incremental || !keep_colours || !colouring.refresh(b, c, inc)) colouring.run(b, c, inc, incremental);
   if (incremental && 4 * colouring.ncolours > 5 * colouring.fresh_colours_ + 8) colouring.run(b, c, inc, false);
-  // Only the ncolours + 1 offsets cross to the host, into a vector kept across steps.
-  colour_lo_.resize(colouring.ncolours + 1);
+  // Only the groups + 1 offsets cross to the host, into a vector kept across steps.
+  colour_lo_.resize(colouring.groups + 1);
   Kokkos::View<int*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>> lo(colour_lo_.data(),
                                                                                      colour_lo_.size());
-  Kokkos::deep_copy(lo, Kokkos::subview(colouring.colour_start, Kokkos::make_pair(0, colouring.ncolours + 1)));
+  Kokkos::deep_copy(lo, Kokkos::subview(colouring.colour_start, Kokkos::make_pair(0, colouring.groups + 1)));
 }
 
 inline int Nscd::relieve(const Bodies& b, Contacts& c, double allow, int sweeps) {
@@ -385,7 +387,7 @@ inline int Nscd::relieve(const Bodies& b, Contacts& c, double allow, int sweeps)
   inc.build(b.n, c);
   colour(b, c, false);
   prepare(b, c);
-  packed.reserve(c.n, b.n, colouring.ncolours);
+  packed.reserve(c.n, b.n, colouring.groups);
   packed.pack(c, colouring.order, 1.0);  // the step's terms are not used here
   const int deeper = project(b, c, 0.0, allow, sweeps);
   // The next solve builds its own incidence and colours for its contacts.

@@ -92,6 +92,11 @@ void grain_schema(Schema& s) {
   s.flag("nscd/incremental_colours", true,
          "Gauss-Seidel: contacts that persist from the last step keep their colour and only new contacts "
          "are coloured (a fresh colouring when the count grows by a quarter); the colouring is checkpointed");
+  s.num("nscd/band_height", 0.0,
+        "Gauss-Seidel: sweep the contacts by horizontal bands of this height (m), from the lowest up "
+        "(reversed with the colour order), each band by colours: an order along gravity, measured to "
+        "need fewer iterations in the tall columns' fast flow (docs/performance.md; 0: by colours alone)",
+        0.0, 1e3);
   s.integer("nscd/max_splits", 2,
             "a solve that does not converge is redone as two sub-steps of dt/2 and tol/2, at most this many "
             "levels deep; past that it is accepted and counted (summary: nscd.unconverged_steps)",

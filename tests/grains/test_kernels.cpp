@@ -284,6 +284,52 @@ TEST(Colour, NoTwoContactsOfOneColourShareAMovableBody) {
       }
 }
 
+// Swept by bands (nscd/band_height), the groups are colours cut by height: still no two
+// contacts of a group share a movable body, the groups run from the lowest band up, and
+// every contact is in exactly one group.
+TEST(Colour, BandedGroupsAreColoursOrderedByHeight) {
+  std::vector<BodySpec> b;
+  for (int i = 0; i < 30; ++i)
+    for (int j = 0; j < 10; ++j) b.push_back(test::line(0.0205 * i, 0.0205 * j + 0.01, 1, 0.01));
+  ColouredScene scene(b);
+  Engine& e = scene.e;
+  Contacts& c = scene.c;
+  Colouring& col = scene.col;
+  const int plain = col.groups;
+  EXPECT_EQ(plain, col.ncolours);
+  col.band_height = 0.03;
+  Incidence inc;
+  inc.build(e.bodies.n, c);
+  col.run(e.bodies, c, inc, false);
+  ASSERT_GT(col.groups, 3 * col.ncolours);  // 0.2 m of contacts in 0.03 m bands: 7 bands
+  auto start = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), col.colour_start);
+  auto order = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), col.order);
+  auto cb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.body);
+  auto arm = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.arm_b);
+  auto q = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.bodies.q);
+  std::vector<int> times(c.n, 0);
+  double below = -1e300, band_top = -1e300;  // highest contact point of the bands before, of this one
+  for (int g = 0; g < col.groups; ++g) {
+    if (g % col.ncolours == 0) below = std::max(below, band_top);
+    std::vector<int> seen(e.bodies.n, 0);
+    double lo = 1e300, hi = -1e300;
+    for (int i = start(g); i < start(g + 1); ++i) {
+      const int k = order(i);
+      ++times[k];
+      for (int side = 0; side < 2; ++side)
+        if (cb(k, side) >= 0) EXPECT_EQ(seen[cb(k, side)]++, 0) << "group " << g << " contact " << k;
+      const double y = q(cb(k, 1), 1) + arm(k, 1);
+      lo = std::min(lo, y);
+      hi = std::max(hi, y);
+    }
+    if (start(g + 1) == start(g)) continue;
+    EXPECT_GE(lo, below) << "group " << g << " lies below a band swept before it";
+    EXPECT_LE(hi - lo, col.band_height + 1e-12) << "group " << g;
+    band_top = std::max(band_top, hi);
+  }
+  for (int k = 0; k < c.n; ++k) EXPECT_EQ(times[k], 1) << "contact " << k;
+}
+
 // Jones-Plassmann with fixed priorities colours a contact once every neighbour of higher
 // priority has its colour, with the smallest colour they lack: the greedy colouring in the
 // order of decreasing priority, computed here on the host from the contacts and bodies alone.

@@ -123,6 +123,31 @@ TEST(ActiveSet, DoesLessWorkAndStillMeetsTheCriterion) {
   EXPECT_LT(dv * 2e-4, 100 * s.tol);
 }
 
+// Swept by bands (nscd/band_height) instead of by colours alone, the kicked pile's solve
+// meets the same criterion and reaches the same velocities to a few tol / dt; its groups
+// are more and smaller than the colours.
+TEST(Bands, SolveToTheSameVelocitiesAsColours) {
+  auto s = pile_settings();
+  s.max_splits = 0;
+  Engine plain = settled_pile(s), banded = settled_pile(s);
+  auto sb = s;
+  sb.band_height = 0.004;  // about one grain's width: 10 bands over the pile
+  banded.settings = sb;
+  kick(plain);
+  kick(banded);
+  auto p = plain.step(2e-4), b = banded.step(2e-4);
+  ASSERT_TRUE(p.nscd.converged);
+  ASSERT_TRUE(b.nscd.converged);
+  EXPECT_LT(b.nscd.error, sb.tol);
+  EXPECT_EQ(b.nscd.colours, p.nscd.colours);  // the same colouring, cut into bands
+  auto hp = test::read(plain), hb = test::read(banded);
+  double dv = 0;
+  for (size_t k = 0; k < hp.vx.size(); ++k) dv = std::max(dv, std::hypot(hp.vx[k] - hb.vx[k], hp.vy[k] - hb.vy[k]));
+  EXPECT_LT(dv * 2e-4, 100 * s.tol);
+  std::printf("kicked pile: %d iterations by colours, %d by bands, velocities within %.3g tol / dt\n",
+              p.nscd.iterations, b.nscd.iterations, dv * 2e-4 / s.tol);
+}
+
 TEST(CheckEvery, ConvergedIterationCountsAreMultiplesOfK) {
   auto s = pile_settings();
   s.check_every = 7;
