@@ -264,11 +264,16 @@ struct ColouredScene {
   }
 };
 
-TEST(Colour, NoTwoContactsOfOneColourShareAMovableBody) {
+// 30 x 10 disks 0.5 mm apart: a pile's worth of contacts once the alert distance counts.
+std::vector<BodySpec> disk_grid() {
   std::vector<BodySpec> b;
   for (int i = 0; i < 30; ++i)
     for (int j = 0; j < 10; ++j) b.push_back(test::line(0.0205 * i, 0.0205 * j + 0.01, 1, 0.01));
-  ColouredScene scene(b);
+  return b;
+}
+
+TEST(Colour, NoTwoContactsOfOneColourShareAMovableBody) {
+  ColouredScene scene(disk_grid());
   Engine& e = scene.e;
   Contacts& c = scene.c;
   Colouring& col = scene.col;
@@ -288,10 +293,7 @@ TEST(Colour, NoTwoContactsOfOneColourShareAMovableBody) {
 // contacts of a group share a movable body, the groups run from the lowest band up, and
 // every contact is in exactly one group.
 TEST(Colour, BandedGroupsAreColoursOrderedByHeight) {
-  std::vector<BodySpec> b;
-  for (int i = 0; i < 30; ++i)
-    for (int j = 0; j < 10; ++j) b.push_back(test::line(0.0205 * i, 0.0205 * j + 0.01, 1, 0.01));
-  ColouredScene scene(b);
+  ColouredScene scene(disk_grid());
   Engine& e = scene.e;
   Contacts& c = scene.c;
   Colouring& col = scene.col;
