@@ -384,8 +384,8 @@ struct Colouring {
   // of the contact point (from the lowest up), then by colour. A colour's contacts in one band
   // still share no body, so a group is swept in parallel as a colour is. Swept band by band
   // (and back when reversed), the order follows gravity, where colours in priority order are
-  // scattered over the whole pile: the paper-scale collapses need fewer iterations so
-  // (docs/performance.md), though no order changes Gauss-Seidel's rate on a plain chain of
+  // scattered over the whole pile: fewer iterations at a = 4, more at a = 8
+  // (docs/performance.md), and no order changes Gauss-Seidel's rate on a plain chain of
   // disks. The order inside a group does not change the sweep. groups: their number
   // (ncolours without bands; empty ones included).
   static constexpr int kMaxBands = 4096;  // bounds the group offsets' size

@@ -94,8 +94,8 @@ void grain_schema(Schema& s) {
          "are coloured (a fresh colouring when the count grows by a quarter); the colouring is checkpointed");
   s.num("nscd/band_height", 0.0,
         "Gauss-Seidel: sweep the contacts by horizontal bands of this height (m), from the lowest up "
-        "(reversed with the colour order), each band by colours: an order along gravity, measured to "
-        "need fewer iterations in the tall columns' fast flow (docs/performance.md; 0: by colours alone)",
+        "(reversed with the colour order), each band by colours: an order along gravity; measured "
+        "0.67x the iterations at a = 4 but 1.6x at a = 8 (docs/performance.md; 0: by colours alone)",
         0.0, 1e3);
   s.integer("nscd/max_splits", 2,
             "a solve that does not converge is redone as two sub-steps of dt/2 and tol/2, at most this many "
