@@ -83,6 +83,9 @@ struct Colouring {
   int_v resume_;                            // where each one's scan of its neighbours goes on
   Kokkos::View<unsigned long long*, device_t> used_;  // the colours it has seen so far
 
+  // The sweep groups of the present colours again (group(): with bands, from the positions).
+  void regroup(const Bodies& b, const Contacts& c) { group(b, c); }
+
   // Colours c (fills c.colour, 0-based) given the body incidence lists. Incremental
   // (keep = true): a contact whose key was in the last colouring keeps its colour (the
   // same disk pair, so the same bodies: persisting contacts never conflict among
@@ -407,7 +410,7 @@ struct Colouring {
         const double y = q(cb(k, 1), 1) + arm(k, 1);
         m = y > m ? y : m;
       }, Kokkos::Max<double>(y1));
-      nb = std::min(kMaxBands, int((y1 - y0) / band_height) + 1);
+      nb = int(std::min(double(kMaxBands), (y1 - y0) / band_height + 1));
     }
     groups = nb * nc;
     if (int(colour_start.extent(0)) < groups + 1) colour_start = int_v("Colouring::colour_start", groups + 1);

@@ -100,6 +100,7 @@ struct Nscd {
   void for_colours(const std::vector<int>& lo, bool reverse, const char* label, const F& f) const;
   void prepare(const Bodies& b, const Contacts& c);
   void colour(const Bodies& b, const Contacts& c, bool incremental);
+  void copy_group_offsets();
   void gather(const Bodies& b, const Contacts& c);
   void sweep(const Bodies& b, int it, bool full, bool mark, double omega, double threshold);
   void jacobi_iteration(const Bodies& b, const Contacts& c, double dt);
@@ -257,7 +258,15 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
   gather(b, c);  // warm-started impulses act on the free velocities
   if (c.n == 0) return st;
   const bool gs = opt.solver == "gauss_seidel";
-  if (gs && !colours_valid_) colour(b, c, opt.incremental_colours && keep_colours);
+  if (gs && !colours_valid_) {
+    colour(b, c, opt.incremental_colours && keep_colours);
+  } else if (gs && opt.band_height > 0) {
+    // The bands follow the positions, not the keys: grouped again at every solve, so a
+    // restart (which colours afresh) sweeps in the uninterrupted run's order.
+    colouring.band_height = opt.band_height;
+    colouring.regroup(b, c);
+    copy_group_offsets();
+  }
   if (gs) {
     st.colours = colouring.ncolours;
     packed.reserve(c.n, b.n, colouring.groups);
@@ -375,7 +384,11 @@ inline void Nscd::colour(const Bodies& b, const Contacts& c, bool incremental) {
   // quarter of a fresh colouring's (more colours: more launches, smaller colours).
   if (incremental || !keep_colours || !colouring.refresh(b, c, inc)) colouring.run(b, c, inc, incremental);
   if (incremental && 4 * colouring.ncolours > 5 * colouring.fresh_colours_ + 8) colouring.run(b, c, inc, false);
-  // Only the groups + 1 offsets cross to the host, into a vector kept across steps.
+  copy_group_offsets();
+}
+
+// Only the groups + 1 offsets cross to the host, into a vector kept across steps.
+inline void Nscd::copy_group_offsets() {
   colour_lo_.resize(colouring.groups + 1);
   Kokkos::View<int*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>> lo(colour_lo_.data(),
                                                                                      colour_lo_.size());

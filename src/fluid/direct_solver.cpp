@@ -67,7 +67,8 @@ void DirectSolver::fresh(const double* vals) {
   KLU2::klu_rcond<double, int>(klu_->symbolic, klu_->numeric, &klu_->common);
   rcond_fresh_ = klu_->common.rcond;
   ++stats_.fresh;
-  stats_.lu_nonzeros = (long long)klu_->numeric->lnz + klu_->numeric->unz + klu_->numeric->nzoff;
+  // lnz and unz both count the diagonal: once here.
+  stats_.lu_nonzeros = (long long)klu_->numeric->lnz + klu_->numeric->unz - n_ + klu_->numeric->nzoff;
 }
 
 void DirectSolver::update(int n, const int* row_ptr, const int* cols, const double* vals) {

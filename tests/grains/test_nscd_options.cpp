@@ -140,6 +140,8 @@ TEST(Bands, SolveToTheSameVelocitiesAsColours) {
   ASSERT_TRUE(b.nscd.converged);
   EXPECT_LT(b.nscd.error, sb.tol);
   EXPECT_EQ(b.nscd.colours, p.nscd.colours);  // the same colouring, cut into bands
+  EXPECT_EQ(plain.colouring().groups, plain.colouring().ncolours);
+  EXPECT_GT(banded.colouring().groups, 3 * banded.colouring().ncolours);
   auto hp = test::read(plain), hb = test::read(banded);
   double dv = 0;
   for (size_t k = 0; k < hp.vx.size(); ++k) dv = std::max(dv, std::hypot(hp.vx[k] - hb.vx[k], hp.vy[k] - hb.vy[k]));
