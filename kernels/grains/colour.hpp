@@ -392,6 +392,13 @@ struct Colouring {
   // disks. The order inside a group does not change the sweep. groups: their number
   // (ncolours without bands; empty ones included).
   static constexpr int kMaxBands = 4096;  // bounds the group offsets' size
+  // The height of contact k's point: body b's centre plus its lever arm.
+  struct ContactHeight {
+    decltype(Bodies::q) q;
+    decltype(Contacts::body) body;
+    decltype(Contacts::arm_b) arm;
+    KOKKOS_INLINE_FUNCTION double operator()(int k) const { return q(body(k, 1), 1) + arm(k, 1); }
+  };
   void group(const Bodies& b, const Contacts& c) {
     const int nc = ncolours;
     int nb = 1;
@@ -400,17 +407,17 @@ struct Colouring {
     auto q = b.q;
     auto cb = c.body;
     auto arm = c.arm_b;
+    const ContactHeight height{q, cb, arm};
     if (band_height > 0 && c.n > 0) {
-      double y1 = 0;
-      Kokkos::parallel_reduce("Colouring::band_low", range_t(0, c.n), KOKKOS_LAMBDA(int k, double& m) {
-        const double y = q(cb(k, 1), 1) + arm(k, 1);
-        m = y < m ? y : m;
-      }, Kokkos::Min<double>(y0));
-      Kokkos::parallel_reduce("Colouring::band_high", range_t(0, c.n), KOKKOS_LAMBDA(int k, double& m) {
-        const double y = q(cb(k, 1), 1) + arm(k, 1);
-        m = y > m ? y : m;
-      }, Kokkos::Max<double>(y1));
-      nb = int(std::min(double(kMaxBands), (y1 - y0) / band_height + 1));
+      Kokkos::MinMaxScalar<double> span;
+      Kokkos::parallel_reduce("Colouring::band_span", range_t(0, c.n),
+          KOKKOS_LAMBDA(int k, Kokkos::MinMaxScalar<double>& m) {
+            const double y = height(k);
+            m.min_val = y < m.min_val ? y : m.min_val;
+            m.max_val = y > m.max_val ? y : m.max_val;
+          }, Kokkos::MinMax<double>(span));
+      y0 = span.min_val;
+      nb = int(std::min(double(kMaxBands), (span.max_val - y0) / band_height + 1));
     }
     groups = nb * nc;
     if (int(colour_start.extent(0)) < groups + 1) colour_start = int_v("Colouring::colour_start", groups + 1);
@@ -422,7 +429,7 @@ struct Colouring {
     auto g = group_of_;
     const double inv_h = band_height > 0 ? 1.0 / band_height : 0.0;
     Kokkos::parallel_for("Colouring::count", range_t(0, c.n), KOKKOS_LAMBDA(int k) {
-      int band = nb > 1 ? int((q(cb(k, 1), 1) + arm(k, 1) - y0) * inv_h) : 0;
+      int band = nb > 1 ? int((height(k) - y0) * inv_h) : 0;
       band = band < 0 ? 0 : (band >= nb ? nb - 1 : band);
       g(k) = band * nc + col(k);
       Kokkos::atomic_increment(&count(g(k)));
