@@ -318,8 +318,9 @@ TEST(Colour, BandedGroupsAreColoursOrderedByHeight) {
     for (int i = start(g); i < start(g + 1); ++i) {
       const int k = order(i);
       ++times[k];
-      for (int side = 0; side < 2; ++side)
-        if (cb(k, side) >= 0) EXPECT_EQ(seen[cb(k, side)]++, 0) << "group " << g << " contact " << k;
+      for (int side = 0; side < 2; ++side) {
+        if (cb(k, side) >= 0) { EXPECT_EQ(seen[cb(k, side)]++, 0) << "group " << g << " contact " << k; }
+      }
       const double y = q(cb(k, 1), 1) + arm(k, 1);
       lo = std::min(lo, y);
       hi = std::max(hi, y);
