@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <iomanip>
 #include <sstream>
 
 #include "io/h5.hpp"
@@ -264,12 +265,21 @@ void Simulation::progress(double t_end) {
   double now = wall_now();
   double every = deck.num("run/progress_every");
   if (every <= 0 || now - wall_last_progress_ < every) return;
+  const double wall_since = now - wall_last_progress_;
   wall_last_progress_ = now;
   double elapsed = now - wall_start_;
   std::ostringstream os;
   os.precision(4);
   os << stage_name << "  t = " << time << " / " << t_end << " s  step " << step << "  contacts "
      << last.nscd.contacts << "  iters " << last.total_iterations << "  wall " << int(elapsed) << " s";
+  // The present rate, so that a long run's end can be projected from its log.
+  if (time_last_progress_ >= 0 && time > time_last_progress_) {
+    const double rate = wall_since / (time - time_last_progress_);
+    os << "  (";
+    if (rate >= 10) os << long(rate); else os << std::setprecision(2) << rate;
+    os << " s wall per simulated s)";
+  }
+  time_last_progress_ = time;
   out.log(os.str());
 }
 

@@ -144,6 +144,7 @@ class Simulation {
   double next_checkpoint_ = 0;
   double wall_start_;
   double wall_last_progress_;
+  double time_last_progress_ = -1;  // simulated time at the last progress line (-1: none yet)
   std::string xdmf_;
   std::vector<std::string> base_columns_;
   friend struct CheckpointIO;
