@@ -404,10 +404,7 @@ struct Colouring {
     int nb = 1;
     double y0 = 0;
     if (int(group_of_.extent(0)) < c.n) group_of_ = int_v("Colouring::group_of", c.n + c.n / 2 + 1);
-    auto q = b.q;
-    auto cb = c.body;
-    auto arm = c.arm_b;
-    const ContactHeight height{q, cb, arm};
+    const ContactHeight height{b.q, c.body, c.arm_b};
     if (band_height > 0 && c.n > 0) {
       Kokkos::MinMaxScalar<double> span;
       Kokkos::parallel_reduce("Colouring::band_span", range_t(0, c.n),

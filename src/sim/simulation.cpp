@@ -8,8 +8,8 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <limits>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "io/h5.hpp"
