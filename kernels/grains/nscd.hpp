@@ -1,8 +1,9 @@
 #pragma once
 // Nonsmooth contact dynamics (Moreau-Jean): Delassus blocks, the coloured nonlinear
 // Gauss-Seidel solve (packed sweeps, optional over-relaxation, alternating colour
-// order, active set, convergence checked every k iterations, stagnation exit) and a
-// relaxed Jacobi variant. Body velocities hold v_free + M^-1 H R throughout.
+// order, active set, convergence checked every k iterations, stagnation exit), a
+// relaxed Jacobi variant, and Nesterov momentum on either (kernels/grains/nscd_momentum.hpp).
+// Body velocities hold v_free + M^-1 H R throughout.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -10,6 +11,7 @@
 
 #include "kernels/grains/colour.hpp"
 #include "kernels/grains/nscd_local.hpp"
+#include "kernels/grains/nscd_momentum.hpp"
 #include "kernels/grains/nscd_sweep.hpp"
 #include "kernels/grains/projection.hpp"
 #include "kernels/types.hpp"
@@ -33,6 +35,7 @@ struct NscdOptions {
   bool fused = false;             // full iterations between checks in one launch
   bool incremental_colours = false;  // persisting contacts keep their colours
   double band_height = 0;         // sweep band by band of this height (m), then by colour (0: by colour)
+  bool nesterov = false;          // momentum between checks (not with the active set)
 };
 
 struct NscdStats {
@@ -78,6 +81,7 @@ struct Nscd {
   SweepPack packed;
   vec3_v v_prev;   // body velocities at the start of a measured iteration
   vec2_v r_next;   // Jacobi: new impulses
+  Momentum momentum_;
   std::vector<int> colour_lo_, active_lo_;  // host copies of the colour offsets
   int inline_max_ = 0;  // colours up to this size are swept inline (host threads only)
   real_v proj_g_, proj_P_;  // projection: predicted gaps and position impulses, sweep order
@@ -284,6 +288,7 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
   double plateau_err = -1;  // the change at its last halving, and when
   int plateau_it = 0;
   bool confirm = false;  // the next iteration is a full, measured one (active set)
+  momentum_.reset();
   st.converged = false;
   Kokkos::fence();
   Kokkos::Timer clock;
@@ -366,6 +371,12 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
         const double left = st.ratio < 1 ? std::log(opt.tol / st.error) / std::log(st.ratio) : 1e300;
         if (it + left > opt.max_iterations) break;
       }
+    }
+    // Momentum between checks; never past the last iteration (the solve ends on a sweep).
+    if (opt.nesterov && !active && it < opt.max_iterations) {
+      const bool grew = last_err > 0 && st.error > last_err;
+      if (gs) momentum_.extrapolate(packed.data, kRn, c.n, b.v, b.n, grew);
+      else momentum_.extrapolate(c.impulse, 0, c.n, b.v, b.n, grew);
     }
     last_err = st.error;
     last_it = it;

@@ -97,6 +97,10 @@ void grain_schema(Schema& s) {
         "(reversed with the colour order), each band by colours: an order along gravity; measured "
         "0.67x the iterations at a = 4 but 1.6x at a = 8 (docs/performance.md; 0: by colours alone)",
         0.0, 1e3);
+  s.text("nscd/acceleration", "none",
+         "Nesterov momentum on the iterates between two convergence checks, restarted when the measured "
+         "change grows (not with the active set, which it would defeat: the deck is refused)",
+         {"none", "nesterov"});
   s.integer("nscd/max_splits", 2,
             "a solve that does not converge is redone as two sub-steps of dt/2 and tol/2, at most this many "
             "levels deep; past that it is accepted and counted (summary: nscd.unconverged_steps)",
@@ -199,8 +203,16 @@ void grain_schema(Schema& s) {
   s.integer("column/fabric_bins", 36, "bins of the orientation histogram P(theta) on [-90, 90]", 4, 3600);
 }
 
+// Momentum moves every body between checks, so an active set would sweep them all.
+void check_solver(const Deck& deck) {
+  if (deck.text("nscd/acceleration") != "none" && deck.flag("nscd/active_set"))
+    throw DeckError("deck " + deck.file + ": key 'nscd/acceleration': " + deck.text("nscd/acceleration") +
+                    " does not combine with nscd/active_set: true (set one of them off)");
+}
+
 }  // namespace
 
+[[maybe_unused]] const bool solver_checked = register_deck_check("*", check_solver);
 [[maybe_unused]] const bool run_registered = register_schema(0, run_schema);
 [[maybe_unused]] const bool grains_registered = register_schema(1, grain_schema);
 

@@ -223,6 +223,7 @@ void Engine::substep(double dt, int level, StepStats& st) {
   o.fused = settings.fused_sweep;
   o.incremental_colours = settings.incremental_colours;
   o.band_height = settings.band_height;
+  o.nesterov = settings.nesterov;
   Kokkos::Timer clock;
   detect();
   st.max_overlap = std::max(st.max_overlap, measured_overlap());

@@ -43,6 +43,7 @@ struct EngineSettings {
   int plateau_window = 200;       // a solve whose change has not halved in this many iterations stops
   bool fused_sweep = false;       // full iterations between checks in one launch
   bool incremental_colours = true;   // persisting contacts keep their colours
+  bool nesterov = false;          // momentum between convergence checks (nscd_momentum.hpp)
   double band_height = 0;         // sweep by horizontal bands of this height (m), then colours (0: off)
   int max_splits = 2;             // an unconverged step is redone as two of dt/2, tol/2
   bool warm_start = true;

@@ -101,6 +101,8 @@ inline void apply_variant(EngineSettings& s) {
     s.alternate_order = true;
   } else if (name == "active_set") {
     s.active_set = true;
+  } else if (name == "nesterov") {
+    s.nesterov = true;
   } else if (name == "checked") {
     s.check_every = 5;
     s.stagnation_exit = true;

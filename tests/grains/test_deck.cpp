@@ -103,6 +103,16 @@ TEST(Presets, NoneIsTheDefaultsAndEveryPresetIsValid) {
   expect_error("talus:\n  run:\n    accuracy: best\n", "run/accuracy");
 }
 
+// Momentum changes the preparation's trajectory only when the preparation takes the deck's
+// solver: then it is in the sample key; the legacy preparation turns it off and shares the sample.
+TEST(SampleKey, HoldsTheAccelerationOfAnNscdPreparationOnly) {
+  const std::string deck = std::string(TALUS_SOURCE_DIR) + "/inputs/dry/column_a1.yaml";
+  const std::string acc = "nscd/acceleration=nesterov";
+  EXPECT_EQ(sample_key(load_deck(deck)), sample_key(load_deck(deck, {acc})));
+  const std::string nscd = "column/preparation_solver=nscd";
+  EXPECT_NE(sample_key(load_deck(deck, {nscd})), sample_key(load_deck(deck, {nscd, acc})));
+}
+
 // The paper-scale decks: a dry and an immersed run of one seed start from the identical
 // sample (the immersed ones take a larger collapse step and pin the preparation's).
 TEST(PaperDecks, DryAndImmersedShareTheSample) {

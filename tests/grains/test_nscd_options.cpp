@@ -94,21 +94,37 @@ void kick(Engine& e, int first = 0) {
   Kokkos::parallel_for(range_t(first, e.bodies.n), KOKKOS_LAMBDA(int k) { v(k, 1) -= 0.05; });
 }
 
+// The same settled pile twice (deterministic), grains [first, n) kicked, one step each:
+// with the settings s and with the variant sv. dv: the largest velocity difference.
+struct KickedPair {
+  Engine base, variant;
+  StepStats b, v;
+  double dv = 0;
+};
+KickedPair kicked_pair(const EngineSettings& s, const EngineSettings& sv, int first = 0) {
+  KickedPair k{settled_pile(s), settled_pile(s), {}, {}, 0};
+  k.variant.settings = sv;
+  kick(k.base, first);
+  kick(k.variant, first);
+  k.v = k.variant.step(2e-4);
+  k.b = k.base.step(2e-4);
+  auto hb = test::read(k.base), hv = test::read(k.variant);
+  for (size_t i = 0; i < hb.vx.size(); ++i) k.dv = std::max(k.dv, std::hypot(hb.vx[i] - hv.vx[i], hb.vy[i] - hv.vy[i]));
+  return k;
+}
+
 TEST(ActiveSet, DoesLessWorkAndStillMeetsTheCriterion) {
   auto s = pile_settings();
   s.omega = 1;
   s.check_every = 1;
   s.active_set = s.alternate_order = s.stagnation_exit = false;
   s.max_splits = 0;
-  // The same pile twice (deterministic), then one step with the top grains kicked, with
-  // and without the active set: the disturbance stays local, so most contacts rest.
-  Engine full = settled_pile(s), act = settled_pile(s);
+  // The top grains kicked, with and without the active set: the disturbance stays local,
+  // so most contacts rest.
   auto sa = s;
   sa.active_set = true;
-  act.settings = sa;
-  kick(full, 36);
-  kick(act, 36);
-  auto a = act.step(2e-4), f = full.step(2e-4);
+  const KickedPair k = kicked_pair(s, sa, 36);
+  const StepStats &a = k.v, &f = k.b;
   ASSERT_TRUE(a.nscd.converged);
   ASSERT_TRUE(f.nscd.converged);
   EXPECT_LT(a.nscd.error, sa.tol);  // the accepted iteration was a full sweep
@@ -117,10 +133,7 @@ TEST(ActiveSet, DoesLessWorkAndStillMeetsTheCriterion) {
   EXPECT_LT(a.nscd.updates, double(a.nscd.contacts) * a.nscd.iterations);
   EXPECT_EQ(f.nscd.updates, double(f.nscd.contacts) * f.nscd.iterations);
   // Both solutions meet the same criterion: their velocities agree to a few tol / dt.
-  auto hf = test::read(full), ha = test::read(act);
-  double dv = 0;
-  for (size_t k = 0; k < hf.vx.size(); ++k) dv = std::max(dv, std::hypot(hf.vx[k] - ha.vx[k], hf.vy[k] - ha.vy[k]));
-  EXPECT_LT(dv * 2e-4, 100 * s.tol);
+  EXPECT_LT(k.dv * 2e-4, 100 * s.tol);
 }
 
 // Swept by bands (nscd/band_height) instead of by colours alone, the kicked pile's solve
@@ -129,25 +142,104 @@ TEST(ActiveSet, DoesLessWorkAndStillMeetsTheCriterion) {
 TEST(Bands, SolveToTheSameVelocitiesAsColours) {
   auto s = pile_settings();
   s.max_splits = 0;
-  Engine plain = settled_pile(s), banded = settled_pile(s);
   auto sb = s;
   sb.band_height = 0.004;  // about one grain's width: 10 bands over the pile
-  banded.settings = sb;
-  kick(plain);
-  kick(banded);
-  auto p = plain.step(2e-4), b = banded.step(2e-4);
+  const KickedPair k = kicked_pair(s, sb);
+  const StepStats &p = k.b, &b = k.v;
   ASSERT_TRUE(p.nscd.converged);
   ASSERT_TRUE(b.nscd.converged);
   EXPECT_LT(b.nscd.error, sb.tol);
   EXPECT_EQ(b.nscd.colours, p.nscd.colours);  // the same colouring, cut into bands
-  EXPECT_EQ(plain.colouring().groups, plain.colouring().ncolours);
-  EXPECT_GT(banded.colouring().groups, 3 * banded.colouring().ncolours);
-  auto hp = test::read(plain), hb = test::read(banded);
-  double dv = 0;
-  for (size_t k = 0; k < hp.vx.size(); ++k) dv = std::max(dv, std::hypot(hp.vx[k] - hb.vx[k], hp.vy[k] - hb.vy[k]));
-  EXPECT_LT(dv * 2e-4, 100 * s.tol);
+  EXPECT_EQ(k.base.colouring().groups, k.base.colouring().ncolours);
+  EXPECT_GT(k.variant.colouring().groups, 3 * k.variant.colouring().ncolours);
+  EXPECT_LT(k.dv * 2e-4, 100 * s.tol);
   std::printf("kicked pile: %d iterations by colours, %d by bands, velocities within %.3g tol / dt\n",
-              p.nscd.iterations, b.nscd.iterations, dv * 2e-4 / s.tol);
+              p.nscd.iterations, b.nscd.iterations, k.dv * 2e-4 / s.tol);
+}
+
+// Nesterov momentum (nscd/acceleration): a stack of disks on a floor solved cold from
+// rest, where a load change must travel the whole height. Gauss-Seidel needs about n^2
+// iterations for that, momentum about n. Both must carry the analytic weight above each
+// contact; the momentum must get there in far fewer iterations.
+struct StackSolve {
+  int iterations;
+  bool converged;
+  double worst;  // largest |R_n / dt - weight above| / weight over the contacts
+};
+StackSolve solve_stack(bool nesterov, bool jacobi) {
+  const int n = 60;
+  const double r = 0.01, rho = 1000.0, g = 9.81, m = rho * M_PI * r * r, dt = 1e-3;
+  auto s = test::settings(0, -g, 0.9, 0.3);
+  s.tol = jacobi ? 1e-13 : 1e-10;  // relaxed Jacobi changes less per iteration for the same error
+  s.max_iterations = 400000;
+  s.plateau_window = 0;
+  s.cycle_exit = false;
+  s.nesterov = nesterov;
+  if (jacobi) {
+    s.solver = "jacobi";
+    s.relaxation = 0.5;
+  }
+  Engine e(s);
+  std::vector<BodySpec> b;
+  for (int i = 0; i < n; ++i) b.push_back(test::line(0.0, r + 2 * r * i, 1, r, 0.0, rho));
+  e.build(b, {{-1.0, 0.0, 1.0, 0.0, 1, false}});
+  auto st = e.step(dt);
+  auto R = test::host(e.contacts.impulse);
+  auto cb = test::host(e.contacts.body);
+  EXPECT_EQ(e.contacts.n, n);
+  double worst = 0;
+  for (int k = 0; k < e.contacts.n; ++k) {
+    const int below = cb(k, 0) < 0 ? 0 : cb(k, 1);
+    const double weight = (n - below) * m * g;
+    worst = std::max(worst, std::fabs(R(k, 0) / dt - weight) / weight);
+  }
+  return {st.nscd.iterations, st.nscd.converged, worst};
+}
+
+TEST(Nesterov, TallStackSolvedColdCarriesTheWeightsInFewerIterations) {
+  for (bool jacobi : {false, true}) {
+    const StackSolve plain = solve_stack(false, jacobi), acc = solve_stack(true, jacobi);
+    std::printf("stack of 60 disks, cold, %s: %d iterations plain, %d with momentum (weights within %.2g, %.2g)\n",
+                jacobi ? "Jacobi" : "Gauss-Seidel", plain.iterations, acc.iterations, plain.worst, acc.worst);
+    ASSERT_TRUE(plain.converged);
+    ASSERT_TRUE(acc.converged);
+    EXPECT_LT(acc.worst, 1e-3);
+    EXPECT_LT(plain.worst, 1e-3);
+    EXPECT_LT(4 * acc.iterations, plain.iterations);
+  }
+}
+
+// On the kicked pile, momentum meets the same criterion and reaches the same
+// velocities; and a solve stopped by its cap ends on a sweep, never on an extrapolated
+// state: every impulse in the Coulomb cone.
+TEST(Nesterov, KickedPileSameVelocitiesAndImpulsesOnTheCone) {
+  auto s = pile_settings();
+  s.max_splits = 0;
+  auto sa = s;
+  sa.nesterov = true;
+  const KickedPair k = kicked_pair(s, sa);
+  const StepStats &p = k.b, &a = k.v;
+  ASSERT_TRUE(p.nscd.converged);
+  ASSERT_TRUE(a.nscd.converged);
+  EXPECT_LT(a.nscd.error, sa.tol);
+  EXPECT_LT(k.dv * 2e-4, 100 * s.tol);
+  std::printf("kicked pile: %d iterations plain, %d with momentum, velocities within %.3g tol / dt\n",
+              p.nscd.iterations, a.nscd.iterations, k.dv * 2e-4 / s.tol);
+  // Capped at a check well inside the momentum's run (the cap is a multiple of check_every).
+  for (int cap : {30, 55, 80}) {
+    auto sc = sa;
+    sc.max_iterations = cap;
+    Engine e = settled_pile(sc);
+    kick(e);
+    auto st = e.step(2e-4);
+    EXPECT_FALSE(st.nscd.converged) << cap;
+    auto R = test::host(e.contacts.impulse);
+    auto mu = test::host(e.contacts.mu);
+    for (int k = 0; k < e.contacts.n; ++k) {
+      ASSERT_GE(R(k, 0), 0.0) << "cap " << cap << " contact " << k;
+      ASSERT_LE(std::fabs(R(k, 1)), mu(k) * R(k, 0) * (1 + 1e-14)) << "cap " << cap << " contact " << k;
+    }
+  }
 }
 
 TEST(CheckEvery, ConvergedIterationCountsAreMultiplesOfK) {

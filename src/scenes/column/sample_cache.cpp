@@ -49,6 +49,8 @@ std::string sample_key(const Deck& deck) {
     os << ";plateau" << deck.integer("nscd/plateau_window");
   if (deck.text("column/preparation_solver") == "nscd" && deck.num("nscd/band_height") > 0)
     os << ";bands" << deck.num("nscd/band_height");
+  if (deck.text("column/preparation_solver") == "nscd" && deck.text("nscd/acceleration") != "none")
+    os << ";acc" << deck.text("nscd/acceleration");
   // Older keys stay as they were: the preparation's damping enters only when on.
   if (deck.num("column/preparation_damping") > 0) os << ";damping" << deck.num("column/preparation_damping");
   // nscd/fused_sweep is left out: it gives the same result bit for bit.

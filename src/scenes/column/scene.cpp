@@ -102,6 +102,7 @@ void use_preparation_settings(ColumnRun& run) {
     // sample (porosity 0.199 -> 0.205-0.213) and let its brick wall fall (docs/validation.md).
     es.omega = 1;
     es.alternate_order = es.active_set = es.fused_sweep = es.incremental_colours = es.stagnation_exit = es.cycle_exit = false;
+    es.nesterov = false;
     es.band_height = 0;
     es.check_every = 1;
     es.max_splits = 0;

@@ -1,0 +1,6 @@
+# fault: two solver options that do not combine: momentum moves every body, so the active set would sweep them all
+# expect: key 'nscd/acceleration': nesterov does not combine with nscd/active_set: true
+talus:
+  nscd:
+    acceleration: nesterov
+    active_set: true
