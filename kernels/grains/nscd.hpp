@@ -51,6 +51,7 @@ struct NscdStats {
   double sweep_seconds = 0;  // the iterations alone (fenced)
   double penetration = 0;    // largest predicted overlap after the step (m)
   bool topology_reused = false;  // incidence and colours kept from the last solve
+  int held_by = 0;           // unconverged: bodies whose last measured change was >= tol
 };
 
 // Gauss-Seidel with friction can lock into a cycle: the measured change then repeats
@@ -109,6 +110,7 @@ struct Nscd {
   void sweep(const Bodies& b, int it, bool full, bool mark, double omega, double threshold);
   void jacobi_iteration(const Bodies& b, const Contacts& c, double dt);
   double change(const Bodies& b, double dt);
+  int bodies_at_or_above(const Bodies& b, double dt, double tol);
   double predicted_penetration(const Bodies& b, const Contacts& c, double dt);
 };
 
@@ -229,6 +231,19 @@ inline double Nscd::change(const Bodies& b, double dt) {
     Kokkos::parallel_reduce("Nscd::change", range_t(0, b.n), f, Kokkos::Max<double>(m));
   }
   return m * dt;
+}
+
+// How many bodies hold an unconverged solve: those whose own change (ChangeNorm's measure) is
+// at least tol, so error >= tol means one at least. An integer sum: any order.
+inline int Nscd::bodies_at_or_above(const Bodies& b, double dt, double tol) {
+  ChangeNorm f{b.v, v_prev, b.reach};
+  int n = 0;
+  Kokkos::parallel_reduce("Nscd::bodies_at_or_above", range_t(0, b.n), KOKKOS_LAMBDA(int k, int& m) {
+    double e = 0;
+    f(k, e);
+    m += e * dt >= tol;
+  }, n);
+  return n;
 }
 
 inline double Nscd::predicted_penetration(const Bodies& b, const Contacts& c, double dt) {
@@ -381,6 +396,7 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
     last_err = st.error;
     last_it = it;
   }
+  if (!st.converged) st.held_by = bodies_at_or_above(b, dt, opt.tol);
   if (gs) packed.unpack(c, colouring.order);
   Kokkos::fence();
   st.sweep_seconds = clock.seconds();

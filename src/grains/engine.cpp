@@ -267,6 +267,7 @@ void Engine::substep(double dt, int level, StepStats& st) {
   if (!st.nscd.converged) {
     ++st.unconverged;
     st.worst_error = std::max(st.worst_error, st.nscd.error);
+    st.most_held = std::max(st.most_held, st.nscd.held_by);
   }
   clock.reset();
   if (settings.damping > 0 && contacts.n > 0)  // sample preparation only

@@ -67,6 +67,7 @@ struct StepStats {
   int plateaus = 0;          // solves stopped on a plateau (plateau_window)
   int projected = 0;         // contacts pushed back to the overlap allowance (overlap_projection)
   double worst_error = 0;    // their largest error (m)
+  int most_held = 0;         // the most bodies that held one of them (change >= tol)
   double max_overlap = 0;    // largest overlap measured from the positions at detection (m)
 };
 
@@ -96,6 +97,7 @@ class Engine {
   void remove_bodies(const std::vector<char>& gone);
   Colouring& colouring() { return nscd_.colouring; }  // its last colouring is checkpointed
   const Colouring& colouring() const { return nscd_.colouring; }
+  const Nscd& solver() const { return nscd_; }  // its last solve's state (diagnostics, tests)
 
   Bodies bodies;
   Disks disks;

@@ -298,6 +298,7 @@ void Simulation::grain_step() {
   plateaus += last.plateaus;
   projected += last.projected;
   worst_error = std::max(worst_error, last.worst_error);
+  most_held = std::max(most_held, long(last.most_held));
   max_overlap = std::max(max_overlap, last.max_overlap);
   if (last.max_overlap > overlap_since) {  // a new deepest overlap: where (a few times per run)
     overlap_since = last.max_overlap;

@@ -80,6 +80,7 @@ class Simulation {
   long plateaus = 0;           // solves stopped on a plateau
   long projected = 0;          // contacts pushed back by nscd/overlap_projection
   double worst_error = 0;      // their largest error (m)
+  long most_held = 0;          // the most bodies whose change held one of them above tol
   double max_overlap = 0;      // largest overlap measured from positions (m)
   // The largest since energy_reference() (the release of a column: the preparation's
   // artificial disks are not the grains) and where it was: the deepest contact of the
@@ -117,6 +118,7 @@ class Simulation {
     f("plateaus", "nscd.plateaus", plateaus, true);
     f("projected", "nscd.projected_contacts", projected, true);
     f("worst_error", "nscd.worst_unconverged_error", worst_error, false);
+    f("most_held", "nscd.unconverged_most_bodies", most_held, true);
     f("max_overlap", "nscd.max_overlap", max_overlap, false);
     f("removed", "removal.grains", removed, true);
     f("removed_mass", "removal.mass", removed_mass, true);

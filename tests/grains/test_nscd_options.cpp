@@ -276,6 +276,34 @@ TEST(Split, CappedSolvesAreSplitThenAcceptedAndCounted) {
   EXPECT_EQ(st.unconverged, st.substeps);
 }
 
+// An unconverged solve reports how many bodies held it: those whose last measured change
+// was at least tol, recounted here on the host from the velocities before and after it.
+TEST(Split, AnAcceptedUnconvergedSolveCountsTheBodiesThatHeldIt) {
+  auto s = pile_settings();
+  s.max_splits = 0;
+  s.tol = 1e-6;  // the paper's: the kicked pile's later iterations leave a few bodies above it
+  for (int cap : {2, 3, 4}) {
+    s.max_iterations = cap;
+    Engine e = settled_pile(s);
+    kick(e, 30);
+    auto st = e.step(2e-4);
+    ASSERT_EQ(st.substeps, 1);
+    ASSERT_FALSE(st.nscd.converged) << cap;
+    auto v = test::host(e.bodies.v), vp = test::host(e.solver().v_prev);
+    auto reach = test::host(e.bodies.reach);
+    int held = 0;
+    for (int k = 0; k < e.bodies.n; ++k) {
+      const double d = std::hypot(v(k, 0) - vp(k, 0), v(k, 1) - vp(k, 1)) + std::fabs(v(k, 2) - vp(k, 2)) * reach(k);
+      held += d * 2e-4 >= s.tol;
+    }
+    EXPECT_EQ(st.nscd.held_by, held) << cap;
+    EXPECT_EQ(st.most_held, held) << cap;
+    EXPECT_GE(held, 1) << cap;  // the error is the largest of these changes
+    EXPECT_LT(held, e.bodies.n) << cap;
+    std::printf("kicked pile capped at %d iterations: %d of %d bodies hold the solve\n", cap, held, e.bodies.n);
+  }
+}
+
 TEST(CycleWatch, AnExactRepeatIsACycleASlowDecreaseIsNot) {
   CycleWatch w;
   EXPECT_FALSE(w.repeats(1e-6));  // nothing seen yet
