@@ -52,6 +52,8 @@ talus_script_test(determinism_threads_plateau determinism.cmake DEFS DECK=${TALU
                   "SETS=nscd/plateau_window=10|nscd/max_iterations=300" LABELS physics regression)
 talus_script_test(determinism_threads_nesterov determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
                   "SETS=nscd/acceleration=nesterov|nscd/max_iterations=200" LABELS physics regression)
+talus_script_test(determinism_threads_tail determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
+                  "SETS=nscd/tail_after=2|nscd/max_iterations=200" LABELS physics regression)
 talus_script_test(determinism_threads_legacy determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
                   "SETS=nscd/fused_sweep=false|nscd/check_every=1|nscd/alternate_order=false|nscd/incremental_colours=false|nscd/max_splits=0|nscd/stagnation_exit=false"
                   LABELS physics regression)

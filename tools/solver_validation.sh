@@ -11,7 +11,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD="${1:-build}"
 OUT="${2:-out/solver_validation}"
-LEGACY="nscd/alternate_order=false nscd/check_every=1 nscd/fused_sweep=false nscd/incremental_colours=false nscd/max_splits=0 nscd/stagnation_exit=false"
+LEGACY="nscd/tail_after=0 nscd/alternate_order=false nscd/check_every=1 nscd/fused_sweep=false nscd/incremental_colours=false nscd/max_splits=0 nscd/stagnation_exit=false"
 if [ "$(id -u)" -eq 0 ]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
 export OMP_PROC_BIND=false
 mkdir -p "$OUT"

@@ -36,6 +36,7 @@ struct NscdOptions {
   bool incremental_colours = false;  // persisting contacts keep their colours
   double band_height = 0;         // sweep band by band of this height (m), then by colour (0: by colour)
   bool nesterov = false;          // momentum between checks (not with the active set)
+  int tail_after = 0;             // the active set from this many iterations without halving (0: off)
 };
 
 struct NscdStats {
@@ -52,6 +53,7 @@ struct NscdStats {
   double penetration = 0;    // largest predicted overlap after the step (m)
   bool topology_reused = false;  // incidence and colours kept from the last solve
   int held_by = 0;           // unconverged: bodies whose last measured change was >= tol
+  bool tail = false;         // the active set was switched on for a stalled tail
 };
 
 // Gauss-Seidel with friction can lock into a cycle: the measured change then repeats
@@ -290,12 +292,12 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
     st.colours = colouring.ncolours;
     packed.reserve(c.n, b.n, colouring.groups);
     packed.pack(c, colouring.order, dt);
-    if (opt.active_set) Kokkos::deep_copy(packed.stamp, 0);
+    if (opt.active_set || opt.tail_after > 0) Kokkos::deep_copy(packed.stamp, 0);
   }
   st.topology_reused = !rebuild;
   if (int(v_prev.extent(0)) != b.n) v_prev = vec3_v("Nscd::v_prev", b.n);
   const int k = std::max(1, opt.check_every);
-  const bool active = gs && opt.active_set;
+  bool active = gs && opt.active_set;  // also switched on for a stalled tail (tail_after)
   const double threshold = opt.active_fraction * opt.tol / dt;
   double omega = opt.omega, last_err = -1;
   CycleWatch cycle;
@@ -374,6 +376,13 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
     } else if (opt.plateau_window > 0 && it - plateau_it >= opt.plateau_window) {
       st.plateaued = true;
       break;
+    } else if (gs && !active && opt.tail_after > 0 && it - plateau_it >= opt.tail_after) {
+      // A stalled solve is held by a few bodies (docs/performance.md): from here on only
+      // the contacts around bodies that still move are swept, after one full sweep that
+      // marks them; acceptance still needs a full confirming sweep.
+      active = true;
+      confirm = true;
+      st.tail = true;
     }
     if (last_err > 0) {
       st.ratio = std::pow(st.error / last_err, 1.0 / (it - last_it));

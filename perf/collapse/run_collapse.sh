@@ -28,7 +28,7 @@ REPEATS="${REPEATS:-1}"
 VARIANTS="${VARIANTS:-perf/collapse/variants.txt}"
 WORK="${WORK:-out/perf/collapse}"
 CSV="${CSV:-perf/results/collapse.csv}"
-BASE_SETS="${BASE_SETS:-nscd/omega=1 nscd/alternate_order=false nscd/check_every=1 nscd/active_set=false nscd/max_splits=0 nscd/stagnation_exit=false nscd/fused_sweep=false nscd/incremental_colours=false nscd/skin=0 nscd/cycle_exit=false}"
+BASE_SETS="${BASE_SETS:-nscd/omega=1 nscd/tail_after=0 nscd/alternate_order=false nscd/check_every=1 nscd/active_set=false nscd/max_splits=0 nscd/stagnation_exit=false nscd/fused_sweep=false nscd/incremental_colours=false nscd/skin=0 nscd/cycle_exit=false}"
 base_sets=()
 for kv in $BASE_SETS; do base_sets+=(--set "$kv"); done
 export OMP_PROC_BIND="${OMP_PROC_BIND:-spread}" OMP_PLACES="${OMP_PLACES:-threads}"

@@ -101,6 +101,12 @@ void grain_schema(Schema& s) {
          "Nesterov momentum on the iterates between two convergence checks, restarted when the measured "
          "change grows (not with the active set, which it would defeat: the deck is refused)",
          {"none", "nesterov"});
+  s.integer("nscd/tail_after", 20,
+            "Gauss-Seidel: once a solve's measured change has not halved in this many iterations, sweep only "
+            "the contacts of bodies that still move (the active set, nscd/active_fraction) for the rest of it, "
+            "with a full confirming sweep before acceptance (0: off; below nscd/plateau_window to act); a "
+            "stalled solve is held by a few bodies: 1.2-1.9x on the tall column's flow (docs/performance.md)",
+            0, 1000000);
   s.integer("nscd/max_splits", 2,
             "a solve that does not converge is redone as two sub-steps of dt/2 and tol/2, at most this many "
             "levels deep; past that it is accepted and counted (summary: nscd.unconverged_steps)",

@@ -224,6 +224,7 @@ void Engine::substep(double dt, int level, StepStats& st) {
   o.incremental_colours = settings.incremental_colours;
   o.band_height = settings.band_height;
   o.nesterov = settings.nesterov;
+  o.tail_after = settings.tail_after;
   Kokkos::Timer clock;
   detect();
   st.max_overlap = std::max(st.max_overlap, measured_overlap());

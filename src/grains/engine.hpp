@@ -44,6 +44,7 @@ struct EngineSettings {
   bool fused_sweep = false;       // full iterations between checks in one launch
   bool incremental_colours = true;   // persisting contacts keep their colours
   bool nesterov = false;          // momentum between convergence checks (nscd_momentum.hpp)
+  int tail_after = 20;            // active set from this many iterations without halving (0: off)
   double band_height = 0;         // sweep by horizontal bands of this height (m), then colours (0: off)
   int max_splits = 2;             // an unconverged step is redone as two of dt/2, tol/2
   bool warm_start = true;

@@ -53,6 +53,7 @@ EngineSettings engine_settings(const Deck& deck) {
   s.incremental_colours = deck.flag("nscd/incremental_colours");
   s.band_height = deck.num("nscd/band_height");
   s.nesterov = deck.text("nscd/acceleration") == "nesterov";
+  s.tail_after = deck.integer("nscd/tail_after");
   s.max_splits = deck.integer("nscd/max_splits");
   s.warm_start = deck.flag("nscd/warm_start");
   s.alert = deck.num("nscd/alert");

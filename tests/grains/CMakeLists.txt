@@ -2,7 +2,7 @@ talus_gtest(grains_unit SOURCES test_kernels.cpp test_deck.cpp test_nscd_options
 talus_gtest(grains_physics SOURCES test_physics.cpp test_fclib.cpp LABELS physics)
 # The physics tests again with each option bundle of the Gauss-Seidel solver
 # (tests/grains/helpers.hpp: apply_variant); label slow: minutes each on 2 cores.
-foreach(variant legacy overrelaxed active_set checked fast nesterov)
+foreach(variant legacy overrelaxed active_set checked fast nesterov tail)
   foreach(threads 1 2)
     add_test(NAME grains_physics_${variant}_t${threads}
              COMMAND grains_physics --kokkos-threads=${threads} --gtest_filter=-Stack.Jacobi*:Fclib*)

@@ -96,6 +96,7 @@ inline void apply_variant(EngineSettings& s) {
     s.check_every = 1;
     s.max_splits = 0;
     s.plateau_window = 0;
+    s.tail_after = 0;
   } else if (name == "overrelaxed") {
     s.omega = 1.4;
     s.alternate_order = true;
@@ -103,6 +104,8 @@ inline void apply_variant(EngineSettings& s) {
     s.active_set = true;
   } else if (name == "nesterov") {
     s.nesterov = true;
+  } else if (name == "tail") {
+    s.tail_after = 5;
   } else if (name == "checked") {
     s.check_every = 5;
     s.stagnation_exit = true;

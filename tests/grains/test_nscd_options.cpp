@@ -53,6 +53,7 @@ Engine settled_pile(const EngineSettings& s) {
     settle.tol = 1e-6;
     settle.substep_fraction = 0.125;
     settle.plateau_window = 0;  // the pile these tests were written on
+    settle.tail_after = 0;
     Engine e(settle);
     unsigned long long seed = 77;
     for (int i = 0; i < 40; ++i)
@@ -85,6 +86,7 @@ EngineSettings pile_settings() {
   // change on the way to converging (1,095 iterations): the options are tested without the
   // plateau exit, which Plateau.* tests on its own.
   s.plateau_window = 0;
+  s.tail_after = 0;  // likewise: Tail.* tests it on its own
   return s;
 }
 
@@ -136,6 +138,31 @@ TEST(ActiveSet, DoesLessWorkAndStillMeetsTheCriterion) {
   EXPECT_LT(k.dv * 2e-4, 100 * s.tol);
 }
 
+// The active set for a stalled tail only (nscd/tail_after): the pile with its top grains
+// kicked, at tol 1e-8, goes past 50 iterations without halving its change on the way to
+// converging; from there it sweeps fewer contacts, and it still meets the criterion with a
+// full sweep and reaches the plain solve's velocities.
+TEST(Tail, StalledSolveSweepsFewerContactsAndStillMeetsTheCriterion) {
+  auto s = pile_settings();
+  s.max_splits = 0;
+  auto st = s;
+  st.tail_after = 50;
+  const KickedPair k = kicked_pair(s, st, 36);
+  ASSERT_TRUE(k.b.nscd.converged);
+  ASSERT_TRUE(k.v.nscd.converged);
+  EXPECT_FALSE(k.b.nscd.tail);
+  EXPECT_TRUE(k.v.nscd.tail);
+  EXPECT_LT(k.v.nscd.error, st.tol);  // accepted on a full sweep
+  EXPECT_EQ(k.b.nscd.updates, double(k.b.nscd.contacts) * k.b.nscd.iterations);
+  // Fewer local solves (on 40 grains a few per cent: most contacts still move; the
+  // collapse benchmark measures it on a tall flow, docs/performance.md).
+  EXPECT_LT(k.v.nscd.updates, k.b.nscd.updates);
+  EXPECT_LT(k.dv * 2e-4, 100 * s.tol);
+  std::printf("kicked pile: %d iterations, %.0f updates plain; %d iterations, %.0f updates with the tail; "
+              "velocities within %.3g tol / dt\n",
+              k.b.nscd.iterations, k.b.nscd.updates, k.v.nscd.iterations, k.v.nscd.updates, k.dv * 2e-4 / s.tol);
+}
+
 // Swept by bands (nscd/band_height) instead of by colours alone, the kicked pile's solve
 // meets the same criterion and reaches the same velocities to a few tol / dt; its groups
 // are more and smaller than the colours.
@@ -174,6 +201,7 @@ StackSolve solve_stack(bool nesterov, bool jacobi) {
   s.max_iterations = 400000;
   s.plateau_window = 0;
   s.cycle_exit = false;
+  s.tail_after = 0;  // momentum stops at the tail: this is the momentum alone
   s.nesterov = nesterov;
   if (jacobi) {
     s.solver = "jacobi";

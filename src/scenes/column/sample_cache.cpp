@@ -49,6 +49,8 @@ std::string sample_key(const Deck& deck) {
     os << ";plateau" << deck.integer("nscd/plateau_window");
   if (deck.text("column/preparation_solver") == "nscd" && deck.num("nscd/band_height") > 0)
     os << ";bands" << deck.num("nscd/band_height");
+  if (deck.text("column/preparation_solver") == "nscd" && deck.integer("nscd/tail_after") > 0)
+    os << ";tail" << deck.integer("nscd/tail_after");
   if (deck.text("column/preparation_solver") == "nscd" && deck.text("nscd/acceleration") != "none")
     os << ";acc" << deck.text("nscd/acceleration");
   // Older keys stay as they were: the preparation's damping enters only when on.

@@ -103,6 +103,7 @@ void use_preparation_settings(ColumnRun& run) {
     es.omega = 1;
     es.alternate_order = es.active_set = es.fused_sweep = es.incremental_colours = es.stagnation_exit = es.cycle_exit = false;
     es.nesterov = false;
+    es.tail_after = 0;
     es.band_height = 0;
     es.check_every = 1;
     es.max_splits = 0;
