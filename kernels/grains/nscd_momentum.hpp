@@ -25,7 +25,7 @@ struct Momentum {
   // At an unconverged check: x (impulses in r, columns col0 and col0 + 1, and the body
   // velocities v) becomes y; restart (beta = 0) when the change grew since the last check.
   template <class RView>
-  double extrapolate(const RView& r, int col0, int n, const vec3_v& v, int nbodies, bool change_grew) {
+  void extrapolate(const RView& r, int col0, int n, const vec3_v& v, int nbodies, bool change_grew) {
     if (int(r_old.extent(0)) < n) r_old = vec2_v("Momentum::r_old", n + n / 2 + 16);
     if (int(v_old.extent(0)) != nbodies) v_old = vec3_v("Momentum::v_old", nbodies);
     j = (j == 0 || change_grew) ? 1 : j + 1;
@@ -46,7 +46,6 @@ struct Momentum {
         vo(k, c) = x;
       }
     });
-    return beta;
   }
 };
 
