@@ -152,6 +152,10 @@ talus_script_test(restart_immersed restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tin
 # between two fluid steps, which resume in phase (counted from the checkpointed release step).
 talus_script_test(restart_immersed_two_grain_steps restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_immersed.yaml
                   FLUID=1 SETS=fluid/dt=4e-4 LABELS regression coupling)
+# ... and with the pore response refreshed (fluid/grain_pressure): its coefficients k / phi^2
+# are held between the two fluid steps too (fluid/held_kr).
+talus_script_test(restart_immersed_pore_response restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_immersed.yaml
+                  FLUID=1 "SETS=fluid/dt=4e-4|fluid/grain_pressure=refreshed" LABELS regression coupling)
 # ... with Belos preconditioned by a KLU2 factorisation kept for 7 set-ups: the stops fall
 # inside a window, so the resumed run must rebuild the preconditioner from the checkpointed
 # values it was made from (fluid/pivot_values), not from the matrix at the restart.

@@ -15,13 +15,16 @@ struct NodalFluid {
 
 struct FluidProps {
   double rho = 1000, eta = 1e-3;
+  bool pore_response = false;  // refresh with the pore fluid's response, k / phi^2 (refresh_drag)
 };
 
 // Per-disk drag coefficient k (f_d = k w) and centre velocity, for the fluid's
-// semi-implicit drag.
+// semi-implicit drag; kr, the coefficient the grain steps between two exchanges refresh
+// the force with (refresh_drag).
 struct DiskDrag {
   real_v k;
   vec2_v u;
+  real_v kr;
 };
 
 // Velocity of a disk centre (x, y) of body k: the body's velocity plus omega x the lever arm.
@@ -36,7 +39,8 @@ KOKKOS_INLINE_FUNCTION void disk_centre_velocity(const Q& q, const V& v, int k, 
 // Per-disk drag (at the interpolated v/phi and phi) and pressure-gradient force
 // -pi r^2 grad p (grad p constant on the element). Disks outside the mesh get none.
 // phi_disk receives the interpolated porosity (diagnostics, tests); dd (if allocated)
-// the drag coefficient and the disk-centre velocity.
+// the drag coefficient, the disk-centre velocity and the refresh coefficient: k, or with
+// props.pore_response k / phi^2 (refresh_drag says why).
 inline void disk_forces(const CouplingMesh& m, const Bodies& b, const Disks& d,
                         const DiskLocation& loc, const NodalFluid& fl, FluidProps props,
                         const vec2_v& drag, const vec2_v& pressure, const real_v& phi_disk,
@@ -53,7 +57,7 @@ inline void disk_forces(const CouplingMesh& m, const Bodies& b, const Disks& d,
         const int e = elem(i);
         if (e < 0) {
           drag(i, 0) = drag(i, 1) = pressure(i, 0) = pressure(i, 1) = phi_disk(i) = 0.0;
-          if (keep) dd.k(i) = dd.u(i, 0) = dd.u(i, 1) = 0.0;
+          if (keep) dd.k(i) = dd.u(i, 0) = dd.u(i, 1) = dd.kr(i) = 0.0;
           return;
         }
         double vx = 0, vy = 0, phi = 0, gpx = 0, gpy = 0;
@@ -75,6 +79,7 @@ inline void disk_forces(const CouplingMesh& m, const Bodies& b, const Disks& d,
           dd.k(i) = kd;
           dd.u(i, 0) = ux;
           dd.u(i, 1) = uy;
+          dd.kr(i) = props.pore_response ? kd / (phi * phi) : kd;
         }
         drag(i, 0) = f[0];
         drag(i, 1) = f[1];
@@ -121,11 +126,18 @@ inline void drag_to_nodes(const CouplingMesh& m, const DiskLocation& loc, const 
       });
 }
 
-// Between two exchanges: the drag of each disk at its velocity now, with the fluid and the
-// drag coefficient of the exchange held, f_i = f_ex,i + k_i (u_ex,i - u_i) (f_ex: the drag and
-// pressure force of the exchange, u_ex the disk-centre velocity then). Holding the whole
-// force instead is explicit in the grain velocity over the fluid step, which diverges once
-// it exceeds the drag's relaxation time (docs/coupling.md "Fluid step").
+// Between two exchanges: the force of each disk at its velocity now, with the fluid and
+// the coefficients of the exchange held, f_i = f_ex,i + kr_i (u_ex,i - u_i) (f_ex: the drag
+// and pressure force of the exchange, u_ex the disk-centre velocity then). Holding the
+// whole force instead is explicit in the grain velocity over the fluid step, which diverges
+// once it exceeds the drag's relaxation time (docs/coupling.md "Fluid step").
+// kr = k refreshes the drag alone, the fluid's velocity and pressure held. In a dense pack a
+// change du of the grains' velocity also drives the pore fluid: at zero mixture flux
+// (phi v_f + (1 - phi) u = const, a pack compacting on a floor) the fluid counterflows,
+// dv_f = -(1 - phi)/phi du, so the drag changes by -k du / phi, and the pore pressure that
+// pushes it through the pack, grad p = sum f_d / (phi V), adds (1 - phi)/phi of that on the
+// disks: -k du / phi^2 in all. kr = k / phi^2 (fluid/grain_pressure: refreshed) keeps that
+// response implicit in the grain velocity between exchanges instead of held.
 inline void refresh_drag(const Bodies& b, const Disks& d, const vec2_v& f_ex, const DiskDrag& dd) {
   auto q = b.q, bv = b.v;
   auto body = d.body;
@@ -134,8 +146,8 @@ inline void refresh_drag(const Bodies& b, const Disks& d, const vec2_v& f_ex, co
       "Coupling::refresh_drag", range_t(0, d.n), KOKKOS_LAMBDA(int i) {
         double ux, uy;
         disk_centre_velocity(q, bv, body(i), x(i, 0), x(i, 1), ux, uy);
-        out(i, 0) = f_ex(i, 0) + dd.k(i) * (dd.u(i, 0) - ux);
-        out(i, 1) = f_ex(i, 1) + dd.k(i) * (dd.u(i, 1) - uy);
+        out(i, 0) = f_ex(i, 0) + dd.kr(i) * (dd.u(i, 0) - ux);
+        out(i, 1) = f_ex(i, 1) + dd.kr(i) * (dd.u(i, 1) - uy);
       });
 }
 

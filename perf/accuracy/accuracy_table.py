@@ -101,9 +101,12 @@ def main(out_dir, variants_txt, prefix):
         w.writeheader()
         w.writerows(rows)
     by_cpu = all(r["cpu_s"] is not None for r in rows)
-    base = {r["seed"]: r["wall_s"] for r in rows if r["variant"] == "none"}
-    base_cpu = {r["seed"]: r["cpu_s"] for r in rows if r["variant"] == "none"} if by_cpu else {}
-    base_it = {r["seed"]: r["iterations"] for r in rows if r["variant"] == "none"}
+    # Costs are relative to "none" (the deck's own settings), or to the reference where the
+    # variants file has no "none" row (a study whose reference is the deck's setting).
+    bv = "none" if "none" in names else "reference"
+    base = {r["seed"]: r["wall_s"] for r in rows if r["variant"] == bv}
+    base_cpu = {r["seed"]: r["cpu_s"] for r in rows if r["variant"] == bv} if by_cpu else {}
+    base_it = {r["seed"]: r["iterations"] for r in rows if r["variant"] == bv}
     summary = []
     for v in names:
         rs = [r for r in rows if r["variant"] == v]
@@ -129,7 +132,7 @@ def main(out_dir, variants_txt, prefix):
         w = csv.DictWriter(f, fieldnames=list(summary[0].keys()))
         w.writeheader()
         w.writerows(summary)
-    print(f"cost: {'CPU seconds' if by_cpu else 'NSCD iterations'} relative to none")
+    print(f"cost: {'CPU seconds' if by_cpu else 'NSCD iterations'} relative to {bv}")
     print(f"{'variant':10s} {'wall':>6s} {'cost':>6s} " + " ".join(f"{n:>11s}" for n, _ in MEASURES))
     print(f"{'spread':10s} {'':>6s} {'':>6s} " + " ".join(f"{spread[n]:11.3g}" for n, _ in MEASURES))
     for s in summary:

@@ -77,8 +77,9 @@ CouplingStats Coupler::update(const std::vector<double>& solution, const Bodies&
   if (int(disk_drag.k.extent(0)) != d.n) {
     disk_drag.k = real_v("Coupling::disk_k", d.n);
     disk_drag.u = vec2_v("Coupling::disk_u", d.n);
+    disk_drag.kr = real_v("Coupling::disk_kr", d.n);
   }
-  disk_forces(mesh_, b, d, location, fluid_, FluidProps{params.rho, params.eta}, drag,
+  disk_forces(mesh_, b, d, location, fluid_, FluidProps{params.rho, params.eta, params.pore_response}, drag,
               pressure_force, phi_disk, disk_drag);
   add_forces(drag, pressure_force, d.force);
   if (int(exchange_force.extent(0)) != d.n) exchange_force = vec2_v("Coupling::exchange_force", d.n);

@@ -26,6 +26,9 @@ struct CouplingParams {
   // FluidSolver::set_drag, implicit in v, instead of the explicit reaction of the drag;
   // explicit drag is unstable once dt_f exceeds about rho_f phi / K (~1 ms in dense packs).
   bool implicit_drag = true;
+  // Between two exchanges, refresh the grains' force with the pore fluid's response to their
+  // velocity (k / phi^2) instead of the drag's alone (k): fluid/grain_pressure.
+  bool pore_response = false;
 };
 
 struct CouplingStats {

@@ -36,6 +36,7 @@ ImmersedFluid::ImmersedFluid(const Deck& deck, Output& out, double floor_end, do
   cp.rho = rho_f;
   cp.eta = cfg.viscosity;
   cp.phi_min = deck.num("fluid/porosity_min");
+  cp.pore_response = deck.text("fluid/grain_pressure") == "refreshed";
   coupler_ = std::make_unique<Coupler>(solver_->mesh(), cp);
   auto area = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), coupler_->mesh().node_area);
   node_area_.assign(area.data(), area.data() + area.extent(0));  // for E_kf at every series row
@@ -138,6 +139,7 @@ void ImmersedFluid::save(h5::File* f) {
     f->write_view("fluid/held_force", coupler_->exchange_force, coupler_->exchange_force.extent(0));
     f->write_view("fluid/held_k", coupler_->disk_drag.k, coupler_->disk_drag.k.extent(0));
     f->write_view("fluid/held_u", coupler_->disk_drag.u, coupler_->disk_drag.u.extent(0));
+    f->write_view("fluid/held_kr", coupler_->disk_drag.kr, coupler_->disk_drag.kr.extent(0));
   }
   f->write("fluid/snapshot_times", times.data(), {times.size()});
 }
@@ -168,6 +170,12 @@ void ImmersedFluid::restore(const h5::File& f) {
     coupler_->exchange_force = f.read_view<vec2_v>("fluid/held_force", "Coupling::exchange_force");
     coupler_->disk_drag.k = f.read_view<real_v>("fluid/held_k", "Coupling::disk_k");
     coupler_->disk_drag.u = f.read_view<vec2_v>("fluid/held_u", "Coupling::disk_u");
+    if (f.exists("fluid/held_kr")) {
+      coupler_->disk_drag.kr = f.read_view<real_v>("fluid/held_kr", "Coupling::disk_kr");
+    } else {  // written before the refresh coefficient: it was the drag's, k
+      coupler_->disk_drag.kr = real_v("Coupling::disk_kr", coupler_->disk_drag.k.extent(0));
+      Kokkos::deep_copy(coupler_->disk_drag.kr, coupler_->disk_drag.k);
+    }
   }
   release_step_ = long(f.attr_num("fluid.release_step"));
   for (auto [name, v] : counters())  // a counter newer than the checkpoint starts from 0

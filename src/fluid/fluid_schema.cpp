@@ -139,6 +139,11 @@ void fluid_schema(Schema& s) {
          "velocities now, the fluid and drag coefficients of the last exchange held) or held (the "
          "exchange's forces, as before)",
          {"refreshed", "held"});
+  s.text("fluid/grain_pressure", "held",
+         "immersed columns, grain steps between two fluid steps, with grain_drag refreshed: held (the "
+         "pressure force of the last exchange) or refreshed (the pore fluid's response to the grains' "
+         "velocity change too: the force refreshed with k / phi^2 instead of k, docs/coupling.md)",
+         {"held", "refreshed"});
 
   s.section("fluid/porosity",
             "initial porosity of fluid-only cases: base + amp sin(2 pi x/l) cos(2 pi y/l)");

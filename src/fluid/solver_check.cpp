@@ -89,6 +89,8 @@ void check_fluid(const Deck& deck) {
     const std::string why = mesh_file_error(cfg.mesh.file);
     if (!why.empty()) bad("fluid/mesh/file", "gmsh cannot read '" + cfg.mesh.file + "': " + why);
   }
+  if (deck.text("fluid/grain_pressure") == "refreshed" && deck.text("fluid/grain_drag") == "held")
+    bad("fluid/grain_pressure", "'refreshed' refreshes the drag too: it needs fluid/grain_drag: refreshed, not held");
   if (cfg.solver != "belos") return;  // KLU2 takes no parameter list
   Belos::SolverFactory<scalar_t, mv_t, op_t> factory;
   Teuchos::RCP<Belos::SolverManager<scalar_t, mv_t, op_t>> krylov;

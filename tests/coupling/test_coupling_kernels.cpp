@@ -59,6 +59,21 @@ auto snapshot(const V& v) {
   return h;
 }
 
+// du(i, out): the change of disk i's centre velocity from the body velocities v0 to v (host
+// copies), recomputed from the positions.
+template <class V0, class V1>
+auto centre_velocity_change(const Engine& e, const V0& v0, const V1& v) {
+  const auto x = host(e.disks.x);
+  const auto q = host(e.bodies.q);
+  const auto body = host(e.disks.body);
+  return [=](int i, double du[2]) {
+    const int b = body(i);
+    const double rx = x(i, 0) - q(b, 0), ry = x(i, 1) - q(b, 1);
+    du[0] = (v(b, 0) - v(b, 2) * ry) - (v0(b, 0) - v0(b, 2) * ry);
+    du[1] = (v(b, 1) + v(b, 2) * rx) - (v0(b, 1) + v0(b, 2) * rx);
+  };
+}
+
 }  // namespace
 
 TEST(CouplingPorosity, LumpedAreasTileTheDomain) {
@@ -280,18 +295,14 @@ TEST(CouplingForces, RefreshedDragFollowsTheGrainVelocity) {
   ASSERT_TRUE(c.refresh(e.bodies, e.disks));
   const auto refreshed = snapshot(e.disks.force);
   const auto k = snapshot(c.disk_drag.k);
-  const auto x = host(e.disks.x);
-  const auto q = host(e.bodies.q);
-  const auto body = host(e.disks.body);
+  const auto change = centre_velocity_change(e, v0, v);
   double err_refreshed = 0, err_held = 0, scale = 0;
   Coupler fresh(mesh, CouplingParams{});
   fresh.update(flow, e.bodies, e.disks);
   const auto exact = host(e.disks.force);
   for (int i = 0; i < e.disks.n; ++i) {
-    const int b = body(i);
-    const double rx = x(i, 0) - q(b, 0), ry = x(i, 1) - q(b, 1);
-    const double du[2] = {(v(b, 0) - v(b, 2) * ry) - (v0(b, 0) - v0(b, 2) * ry),
-                          (v(b, 1) + v(b, 2) * rx) - (v0(b, 1) + v0(b, 2) * rx)};
+    double du[2];
+    change(i, du);
     for (int d = 0; d < 2; ++d) {
       EXPECT_NEAR(refreshed(i, d), held(i, d) - k(i) * du[d], 1e-12 * (std::fabs(held(i, d)) + k(i) * 0.01)) << i;
       err_refreshed += std::pow(refreshed(i, d) - exact(i, d), 2);
@@ -304,6 +315,56 @@ TEST(CouplingForces, RefreshedDragFollowsTheGrainVelocity) {
   // Disks that changed (grains removed) are not refreshed from the old exchange.
   Engine fewer = engine_of(scattered(150, 0.003, 0.01, 0.89));
   EXPECT_FALSE(c.refresh(fewer.bodies, fewer.disks));
+}
+
+// fluid/grain_pressure: refreshed: between two exchanges a disk's force follows its velocity
+// with the pore fluid's response k_i / phi_i^2 (kernels/coupling/forces.hpp refresh_drag),
+// phi_i the porosity interpolated at the disk, recomputed here from the nodal porosity and
+// the disk's element weights; off, the coefficient is k_i itself, to the bit.
+TEST(CouplingForces, RefreshedPoreResponseIsTheDragOverPhiSquared) {
+  const auto mesh = grid_mesh(12, 9, 1.2, 0.9);
+  CouplingParams p;
+  p.pore_response = true;
+  Coupler c(mesh, p), off(mesh, CouplingParams{});
+  // A dense patch: porosities well below 1, so k / phi^2 and k differ.
+  Engine e = engine_of(scattered(1500, 0.006, 0.2, 0.7));
+  const auto flow = some_flow(mesh);
+  c.update(flow, e.bodies, e.disks);
+  const auto held = snapshot(e.disks.force);
+  off.update(flow, e.bodies, e.disks);
+  const auto k = snapshot(c.disk_drag.k), kr = snapshot(c.disk_drag.kr), kr_off = snapshot(off.disk_drag.kr);
+  const auto phi_n = host(c.porosity);
+  const auto elem = host(c.location.elem);
+  const auto w = host(c.location.weight);
+  const auto tri = host(c.mesh().tri);
+  const auto v0 = snapshot(e.bodies.v);
+  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.bodies.v);
+  for (int b = 0; b < e.bodies.n; ++b) {
+    v(b, 0) += 0.002 * std::sin(b);
+    v(b, 1) += -0.003;
+    v(b, 2) += 0.1 * std::cos(b);
+  }
+  Kokkos::deep_copy(e.bodies.v, v);
+  ASSERT_TRUE(c.refresh(e.bodies, e.disks));
+  const auto refreshed = snapshot(e.disks.force);
+  const auto change = centre_velocity_change(e, v0, v);
+  double lowest = 1;
+  int inside = 0;
+  for (int i = 0; i < e.disks.n; ++i) {
+    ASSERT_EQ(kr_off(i), k(i)) << i;
+    if (elem(i) < 0) continue;
+    ++inside;
+    double phi = 0;
+    for (int a = 0; a < 3; ++a) phi += w(i, a) * phi_n(tri(elem(i), a));
+    lowest = std::min(lowest, phi);
+    ASSERT_NEAR(kr(i), k(i) / (phi * phi), 1e-12 * kr(i)) << i;
+    double du[2];
+    change(i, du);
+    for (int d = 0; d < 2; ++d)
+      EXPECT_NEAR(refreshed(i, d), held(i, d) - kr(i) * du[d], 1e-12 * (std::fabs(held(i, d)) + kr(i) * 0.01)) << i;
+  }
+  EXPECT_GT(inside, 1000);
+  EXPECT_LT(lowest, 0.8);  // the patch is dense enough for the factor to matter
 }
 
 // Determinism: the printed hash of every output must not change with the thread count

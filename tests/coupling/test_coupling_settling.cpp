@@ -72,6 +72,28 @@ Settled settle(int n, double eta, double dt, double t_end) {
   return s;
 }
 
+// Water in a closed 0.1 m x 0.2 m tank (no-slip walls, the pressure pinned), nx x ny
+// structured cells, KLU2, steps of 1 ms.
+fluid::FluidConfig closed_tank(int nx, int ny) {
+  fluid::FluidConfig cfg;
+  cfg.density = kRhoF;
+  cfg.viscosity = 1e-3;
+  cfg.gravity[1] = -kG;
+  cfg.dt = 1e-3;
+  cfg.solver = "klu2";
+  cfg.mesh.size[0] = 0.1;
+  cfg.mesh.size[1] = 0.2;
+  cfg.mesh.structured = true;
+  cfg.mesh.cells[0] = nx;
+  cfg.mesh.cells[1] = ny;
+  for (const char* g : {"bottom", "right", "top", "left"}) {
+    fluid::BoundaryCondition bc;
+    bc.group = g;
+    cfg.bcs.push_back(bc);
+  }
+  return cfg;
+}
+
 }  // namespace
 
 TEST(CouplingSettling, SingleDiskReachesTheLawsTerminalVelocity) {
@@ -92,22 +114,7 @@ TEST(CouplingSettling, ThreeDiskGrainAtLowerReynolds) {
 // The owned slices handed to a FluidSolver are its porosity (1 or 2 ranks), and the
 // fluid step that follows converges.
 TEST(CouplingExchange, FluidSolverTakesPorosityAndSource) {
-  fluid::FluidConfig cfg;
-  cfg.density = kRhoF;
-  cfg.viscosity = 1e-3;
-  cfg.gravity[1] = -kG;
-  cfg.dt = 1e-3;
-  cfg.solver = "klu2";
-  cfg.mesh.size[0] = 0.1;
-  cfg.mesh.size[1] = 0.2;
-  cfg.mesh.structured = true;
-  cfg.mesh.cells[0] = 5;
-  cfg.mesh.cells[1] = 10;
-  for (const char* g : {"bottom", "right", "top", "left"}) {
-    fluid::BoundaryCondition bc;
-    bc.group = g;
-    cfg.bcs.push_back(bc);
-  }
+  const fluid::FluidConfig cfg = closed_tank(5, 10);
   fluid::FluidSolver solver(cfg, MPI_COMM_WORLD);
   CouplingParams p;
   p.rho = kRhoF;
@@ -127,4 +134,81 @@ TEST(CouplingExchange, FluidSolverTakesPorosityAndSource) {
   }
   EXPECT_LT(lowest, 0.99);
   EXPECT_TRUE(solver.step(cfg.dt).converged);
+}
+
+namespace {
+
+// The fluid's force on a uniform pack of disks (porosity about 0.5, filling the width of a
+// closed tank) moving down at speed U, after `steps` fluid steps of 1 ms with the pack
+// shifted by U dt each step (its own drag coefficients k_i and refresh coefficients kr_i of
+// the last exchange summed too): F_y, sum k_i, sum kr_i over the disks.
+struct PackForce {
+  double fy = 0, k = 0, kr = 0, phi = 0;
+};
+PackForce compacting_pack(double U, int steps) {
+  fluid::FluidConfig cfg = closed_tank(10, 20);
+  cfg.nl_rtol = 1e-10;
+  fluid::FluidSolver solver(cfg, MPI_COMM_WORLD);
+  solver.set_state([](double, double y, double* vp) {
+    vp[0] = vp[1] = 0;
+    vp[2] = kRhoF * kG * (0.2 - y);
+  });
+  CouplingParams p;
+  p.rho = kRhoF;
+  p.pore_response = true;
+  Coupler c(solver.mesh(), p);
+  const double r = 1e-3, pitch = 2.5e-3;  // pi r^2 / pitch^2 = 0.50 of the area is solid
+  auto pack = [&](double shift) {
+    std::vector<BodySpec> b;
+    for (int j = 0; j < 40; ++j)
+      for (int i = 0; i < 40; ++i) b.push_back(disk_body(0.5 * pitch + i * pitch, 0.03 + j * pitch - shift, r));
+    Engine e{EngineSettings{}};
+    e.build(b, {});
+    auto v = Kokkos::create_mirror_view(e.bodies.v);
+    for (int k = 0; k < e.bodies.n; ++k) v(k, 1) = -U;
+    Kokkos::deep_copy(e.bodies.v, v);
+    return e;
+  };
+  for (int s = 0; s < steps; ++s) {
+    Engine e = pack(U * cfg.dt * s);
+    c.exchange(solver, e.bodies, e.disks);
+    EXPECT_TRUE(solver.step(cfg.dt).converged) << s;
+  }
+  Engine e = pack(U * cfg.dt * steps);
+  c.update(solver.gather_solution(), e.bodies, e.disks);
+  const auto f = host(e.disks.force);
+  const auto k = host(c.disk_drag.k), kr = host(c.disk_drag.kr), phi = host(c.phi_disk);
+  const auto x = host(e.disks.x);
+  PackForce out;
+  int n = 0;
+  for (int i = 0; i < e.disks.n; ++i) {
+    if (i / 40 < 6 || i / 40 > 33) continue;  // rows away from the pack's top and bottom edges
+    out.fy += f(i, 1);
+    out.k += k(i);
+    out.kr += kr(i);
+    out.phi += phi(i);
+    ++n;
+  }
+  out.phi /= n;
+  return out;
+}
+
+}  // namespace
+
+// fluid/grain_pressure: refreshed rests on this: a pack compacting on a closed floor drives
+// its pore fluid up through it (zero mixture flux), and the fluid's force on the grains
+// grows by k U / phi^2 (the counterflow's drag k U / phi and the pore pressure that pushes
+// it, (1 - phi)/phi of that), not by the k U of the drag alone with the fluid held. Solved
+// here with the fluid solver itself: the force on the pack moving at U less the force on the
+// pack at rest, against sum kr_i U = sum k_i U / phi_i^2 and against sum k_i U.
+TEST(CouplingPore, CompactingPackFeelsTheDragOverPhiSquared) {
+  const double U = 2e-3;
+  const PackForce moving = compacting_pack(U, 30), rest = compacting_pack(0.0, 30);
+  const double df = moving.fy - rest.fy, pore = moving.kr * U, drag = moving.k * U;
+  std::printf("pack phi %.3f: dF %.4e N/m, sum k/phi^2 U %.4e (ratio %.3f), sum k U %.4e (ratio %.3f)\n", moving.phi,
+              df, pore, df / pore, drag, df / drag);
+  EXPECT_GT(moving.phi, 0.4);
+  EXPECT_LT(moving.phi, 0.6);
+  EXPECT_NEAR(df / pore, 1.0, 0.2);
+  EXPECT_GT(df / drag, 2.5);  // the drag alone misses most of it
 }
