@@ -419,25 +419,56 @@ struct Colouring {
     groups = nb * nc;
     if (int(colour_start.extent(0)) < groups + 1) colour_start = int_v("Colouring::colour_start", groups + 1);
     if (int(order.extent(0)) < c.n) order = int_v("Colouring::order", c.n + c.n / 2 + 1);
-    if (int(count_.extent(0)) < groups) count_ = int_v("Colouring::count", 2 * groups);
-    auto count = count_;
-    Kokkos::deep_copy(count, 0);
     auto col = c.colour;
     auto g = group_of_;
     const double inv_h = band_height > 0 ? 1.0 / band_height : 0.0;
-    Kokkos::parallel_for("Colouring::count", range_t(0, c.n), KOKKOS_LAMBDA(int k) {
+    auto group_of = KOKKOS_LAMBDA(int k) {
       int band = nb > 1 ? int((height(k) - y0) * inv_h) : 0;
       band = band < 0 ? 0 : (band >= nb ? nb - 1 : band);
-      g(k) = band * nc + col(k);
-      Kokkos::atomic_increment(&count(g(k)));
-    });
+      return band * nc + col(k);
+    };
     auto cs = colour_start;
-    exclusive_scan("Colouring::colour_offsets", groups, cs, KOKKOS_LAMBDA(int k) { return count(k); });
-    Kokkos::deep_copy(count, 0);
     auto ord = order;
-    Kokkos::parallel_for("Colouring::group", range_t(0, c.n), KOKKOS_LAMBDA(int k) {
-      ord(cs(g(k)) + Kokkos::atomic_fetch_add(&count(g(k)), 1)) = k;
-    });
+    if constexpr (kHostExec) {
+      // Host threads: each chunk of contacts counts and places its own, in contact order.
+      // One counter per group shared by all threads (the atomics below) put the threads
+      // in a queue on a dozen cache lines: 18 % of a 2-thread step of the a = 1 fast flow.
+      const int nch = std::max(1, std::min(c.n, 4 * exec_t().concurrency()));
+      const int ng = groups, n = c.n;
+      if (int(count_.extent(0)) < nch * ng) count_ = int_v("Colouring::count", 2 * nch * ng);
+      auto count = count_;
+      Kokkos::parallel_for("Colouring::count", range_t(0, nch), KOKKOS_LAMBDA(int h) {
+        for (int j = 0; j < ng; ++j) count(h * ng + j) = 0;
+        for (int k = int(long(n) * h / nch); k < int(long(n) * (h + 1) / nch); ++k) ++count(h * ng + (g(k) = group_of(k)));
+      });
+      Kokkos::fence();
+      int at = 0;  // group-major offsets: group j's contacts of chunk h start at count(h, j)
+      for (int j = 0; j < ng; ++j) {
+        cs(j) = at;
+        for (int h = 0; h < nch; ++h) {
+          const int m = count(h * ng + j);
+          count(h * ng + j) = at;
+          at += m;
+        }
+      }
+      cs(ng) = at;
+      Kokkos::parallel_for("Colouring::group", range_t(0, nch), KOKKOS_LAMBDA(int h) {
+        for (int k = int(long(n) * h / nch); k < int(long(n) * (h + 1) / nch); ++k) ord(count(h * ng + g(k))++) = k;
+      });
+    } else {
+      if (int(count_.extent(0)) < groups) count_ = int_v("Colouring::count", 2 * groups);
+      auto count = count_;
+      Kokkos::deep_copy(count, 0);
+      Kokkos::parallel_for("Colouring::count", range_t(0, c.n), KOKKOS_LAMBDA(int k) {
+        g(k) = group_of(k);
+        Kokkos::atomic_increment(&count(g(k)));
+      });
+      exclusive_scan("Colouring::colour_offsets", groups, cs, KOKKOS_LAMBDA(int k) { return count(k); });
+      Kokkos::deep_copy(count, 0);
+      Kokkos::parallel_for("Colouring::group", range_t(0, c.n), KOKKOS_LAMBDA(int k) {
+        ord(cs(g(k)) + Kokkos::atomic_fetch_add(&count(g(k)), 1)) = k;
+      });
+    }
   }
   int_v group_of_;
 };

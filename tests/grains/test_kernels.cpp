@@ -333,6 +333,30 @@ TEST(Colour, BandedGroupsAreColoursOrderedByHeight) {
   for (int k = 0; k < c.n; ++k) EXPECT_EQ(times[k], 1) << "contact " << k;
 }
 
+// Without bands a group is a colour: its contacts, each once, listed in contact order on host
+// threads (each chunk places its own; the order does not change the sweep, but no thread
+// count changes it either), and the offsets count the colours' contacts.
+TEST(Colour, GroupsAreTheColoursInContactOrder) {
+  ColouredScene scene(disk_grid());
+  Contacts& c = scene.c;
+  Colouring& col = scene.col;
+  ASSERT_EQ(col.groups, col.ncolours);
+  ASSERT_GT(c.n, 100);
+  auto start = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), col.colour_start);
+  auto order = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), col.order);
+  auto colour = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.colour);
+  std::vector<int> count(col.ncolours, 0);
+  for (int k = 0; k < c.n; ++k) ++count[colour(k)];
+  EXPECT_EQ(start(0), 0);
+  for (int g = 0; g < col.groups; ++g) {
+    EXPECT_EQ(start(g + 1) - start(g), count[g]) << "group " << g;
+    for (int i = start(g); i < start(g + 1); ++i) {
+      EXPECT_EQ(colour(order(i)), g) << "place " << i;
+      if (kHostExec && i > start(g)) EXPECT_LT(order(i - 1), order(i)) << "place " << i;
+    }
+  }
+}
+
 // Jones-Plassmann with fixed priorities colours a contact once every neighbour of higher
 // priority has its colour, with the smallest colour they lack: the greedy colouring in the
 // order of decreasing priority, computed here on the host from the contacts and bodies alone.
