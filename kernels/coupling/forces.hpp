@@ -20,7 +20,7 @@ struct FluidProps {
 
 // Per-disk drag coefficient k (f_d = k w) and centre velocity, for the fluid's
 // semi-implicit drag; kr, the coefficient the grain steps between two exchanges refresh
-// the force with (refresh_drag).
+// the force with (refresh_drag). disk_forces fills all three when k is allocated.
 struct DiskDrag {
   real_v k;
   vec2_v u;
@@ -136,8 +136,9 @@ inline void drag_to_nodes(const CouplingMesh& m, const DiskLocation& loc, const 
 // (phi v_f + (1 - phi) u = const, a pack compacting on a floor) the fluid counterflows,
 // dv_f = -(1 - phi)/phi du, so the drag changes by -k du / phi, and the pore pressure that
 // pushes it through the pack, grad p = sum f_d / (phi V), adds (1 - phi)/phi of that on the
-// disks: -k du / phi^2 in all. kr = k / phi^2 (fluid/grain_pressure: refreshed) keeps that
-// response implicit in the grain velocity between exchanges instead of held.
+// disks: -k du / phi^2 in all. kr = k / phi^2 (fluid/grain_pressure: refreshed) refreshes that
+// response at every grain step instead of holding it over the fluid step: explicit over one
+// grain step, as the drag, so stable while kr dt / m < 2 (docs/coupling.md).
 inline void refresh_drag(const Bodies& b, const Disks& d, const vec2_v& f_ex, const DiskDrag& dd) {
   auto q = b.q, bv = b.v;
   auto body = d.body;

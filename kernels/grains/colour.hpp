@@ -433,6 +433,8 @@ struct Colouring {
       // Host threads: each chunk of contacts counts and places its own, in contact order.
       // One counter per group shared by all threads (the atomics below) put the threads
       // in a queue on a dozen cache lines: 18 % of a 2-thread step of the a = 1 fast flow.
+      // The counts take nch x groups ints, zeroed and summed each call: small without bands
+      // (a dozen colours); with band_height > 0 up to kMaxBands x colours a chunk.
       const int nch = std::max(1, std::min(c.n, 4 * exec_t().concurrency()));
       const int ng = groups, n = c.n;
       if (int(count_.extent(0)) < nch * ng) count_ = int_v("Colouring::count", 2 * nch * ng);

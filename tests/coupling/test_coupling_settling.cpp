@@ -141,7 +141,7 @@ namespace {
 // The fluid's force on a uniform pack of disks (porosity about 0.5, filling the width of a
 // closed tank) moving down at speed U, after `steps` fluid steps of 1 ms with the pack
 // shifted by U dt each step (its own drag coefficients k_i and refresh coefficients kr_i of
-// the last exchange summed too): F_y, sum k_i, sum kr_i over the disks.
+// the last exchange summed too): F_y, sum k_i, sum kr_i over the pack's inner rows (6-33).
 struct PackForce {
   double fy = 0, k = 0, kr = 0, phi = 0;
 };
