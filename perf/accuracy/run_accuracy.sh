@@ -25,7 +25,7 @@ for seed in $seeds; do
     --set run/snapshot_every=0 --set run/plot=false --set column/max_time=0.001 > /dev/null || true
 done
 while IFS='|' read -r variant sets; do
-  variant=$(echo "$variant" | xargs)
+  variant="${variant//[[:space:]]/}"  # names hold no space; xargs choked on an apostrophe in a comment
   [[ -z "$variant" || "$variant" == \#* ]] && continue
   for seed in $seeds; do
     run="$out/${variant}_s$seed"

@@ -28,7 +28,7 @@ common=(--set run/snapshot_every=0 --set run/plot=false --set run/checkpoint_eve
 rows=()
 for r in $(seq 1 "$REPEATS"); do
   while IFS='|' read -r variant sets; do
-    variant=$(echo "$variant" | xargs)
+    variant="${variant//[[:space:]]/}"  # names hold no space (not xargs: it chokes on an apostrophe)
     [[ -z "$variant" || "$variant" == \#* ]] && continue
     for t in $THREADS; do
       run="$WORK/${variant}_t${t}_r${r}"
