@@ -102,6 +102,24 @@ talus_deck_run(sample_porosity_random_damped ${TALUS_DECKS_OK}/wide_column.yaml
                SETS column/max_time=0.001 column/preparation_damping=10
                CHECKS sample.porosity:0.223:0.251 LABELS physics)
 
+# The sample made in layers (column/layer_height, 4 layers of 2 cm): seeds 1-3 keep the
+# porosity and order of the sample made at once within its seed spread, and the released
+# column holds no grain still fixed. With no settled layer left free under a new one
+# (column/layers_free=0) the porosity is 0.243 against 0.231 +/- 0.0066: the test fails.
+add_test(NAME sample_layers_keep_statistics
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/prep_layers.py $<TARGET_FILE:talus>
+                 ${TALUS_DECKS_OK}/wide_column.yaml ${CMAKE_CURRENT_BINARY_DIR}/out/sample_layers 0.02)
+set_tests_properties(sample_layers_keep_statistics PROPERTIES LABELS "physics" ENVIRONMENT "${TALUS_TEST_ENV}")
+# Layered, the tiny column is made in 3 layers; with no free layer under a new one the first
+# is parked out of the engine under the fixed second while the third is made: a run stopped
+# in the first layer, in the third's deposit and frozen settling (steps 6500, 7500, from
+# layers_parked.h5) and in the whole column's settling (9000) resumes bit for bit; and 1 and
+# 2 threads agree.
+talus_script_test(restart_equals_uninterrupted_layers restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
+                  "SETS=column/layer_height=0.01|column/layers_free=0" "EXTRA_STOPS=6500|7500|9000" LABELS regression)
+talus_script_test(determinism_threads_layers determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
+                  "SETS=column/layer_height=0.01" LABELS physics regression)
+
 # The theta0 = 0 brick-wall column barely collapses; the random one does.
 talus_script_test(brick_wall_barely_collapses brick_wall.cmake DEFS DECK=${TALUS_DECKS_OK}/wide_column.yaml
                   LABELS physics)

@@ -16,23 +16,29 @@ if header:
 run, deck, variant, seed, threads, sets = args
 s = talus_read.read_summary(f"{run}/summary.json")
 stages = {}
+prev_t = 0.0
 for line in open(f"{run}/log.txt"):
-    m = re.search(r"(deposit|settle_frozen|settle_free) ended at t = ([0-9.e+-]+) s, E_k/\(M g d\) = ([0-9.e+-]+) "
-                  r"\((\d+) steps, (\d+) sub-steps, (\d+) iterations, ([0-9.e+-]+) s\)", line)
+    # A layered sample (column/layer_height) runs each stage once a layer: summed here.
+    m = re.search(r"(deposit|settle_frozen|settle_free)(?: \(layer \d+ of \d+\))? ended at t = ([0-9.e+-]+) s, "
+                  r"E_k/\(M g d\) = ([0-9.e+-]+) \((\d+) steps, (\d+) sub-steps, (\d+) iterations, ([0-9.e+-]+) s\)", line)
     if m:
-        stages[m.group(1)] = dict(t=float(m.group(2)), ke=float(m.group(3)), steps=int(m.group(4)),
-                                  wall=float(m.group(7)))
+        t = float(m.group(2))
+        st = stages.setdefault(m.group(1), dict(sim=0.0, ke=0.0, steps=0, wall=0.0))
+        st["sim"] += t - prev_t
+        st["ke"] = float(m.group(3))  # the last layer's
+        st["steps"] += int(m.group(4))
+        st["wall"] += float(m.group(7))
+        prev_t = t
 with h5py.File(f"{run}/sample.h5", "r") as f:
     theta = f["q"][:, 2]
 order = sum(math.cos(2 * t) for t in theta) / len(theta)
 row = dict(deck=deck, variant=variant, seed=seed, threads=threads, sets=sets, grains=int(s["grains"]),
            porosity=s["sample.porosity"], H0=s.get("column.H0", float("nan")), order=order,
-           prep_wall=sum(v["wall"] for v in stages.values()), sample_hash=s.get("sample.state_hash", ""))
-prev = 0.0
+           prep_wall=sum(v["wall"] for v in stages.values()), sample_hash=s.get("sample.state_hash", ""),
+           layers=int(s.get("sample.layers", 1)))
 for name in ("deposit", "settle_frozen", "settle_free"):
-    st = stages.get(name, dict(t=float("nan"), ke=float("nan"), steps=0, wall=float("nan")))
-    row[f"{name}_sim_s"] = st["t"] - prev
-    prev = st["t"]
+    st = stages.get(name, dict(sim=float("nan"), ke=float("nan"), steps=0, wall=float("nan")))
+    row[f"{name}_sim_s"] = st["sim"]
     row[f"{name}_wall_s"] = st["wall"]
     row[f"{name}_ke"] = st["ke"]
 w = csv.DictWriter(sys.stdout, fieldnames=list(row))

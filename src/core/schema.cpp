@@ -193,6 +193,16 @@ void grain_schema(Schema& s) {
         "pressed by a contact scaled by 1 / (1 + c dt) (free or only near grains are not); stops tall "
         "packings ringing; the collapse is undamped",
         0.0, 1e4);
+  s.num("column/layer_height", 0.0,
+        "the sample made in layers about this high (m; 0: the whole column at once): each layer's grains "
+        "go through the three stages on the settled ones, of which all but the top layers_free are held "
+        "fixed, so a stage solves a few layers whatever the column's height; then the whole column settles "
+        "freely (layer_final_settle)", 0.0, 1e3);
+  s.integer("column/layers_free", 1,
+            "with layer_height: the settled layers left free under a new one (the others are held fixed)", 0, 1000);
+  s.num("column/layer_final_settle", 0.2,
+        "with layer_height: the longest free settling of the whole column, none held fixed, after its last "
+        "layer's stages (s)", 0.0, 1e3);
   s.num("column/settle_ke", 1e-5, "a settling stage ends when E_k/(M g d) is below this", 1e-14, 1.0);
   s.num("column/settle_max_time", 2.0, "longest time of one settling stage (s)", 1e-3, 1e3);
   s.num("column/settle_drop", 0.0,

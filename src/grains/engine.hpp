@@ -96,6 +96,10 @@ class Engine {
   // Rebuilds the engine from the bodies with gone[k] == 0, their state kept (grains that
   // left the domain); walls keep their active flags; the warm start starts over.
   void remove_bodies(const std::vector<char>& gone);
+  // The bodies and walls as specs, their state kept (a rebuild with other bodies beside
+  // them: the column's layered preparation); densities are mass / area.
+  std::vector<BodySpec> body_specs() const;
+  std::vector<SegmentSpec> segment_specs() const;
   Colouring& colouring() { return nscd_.colouring; }  // its last colouring is checkpointed
   const Colouring& colouring() const { return nscd_.colouring; }
   const Nscd& solver() const { return nscd_; }  // its last solve's state (diagnostics, tests)

@@ -1,17 +1,16 @@
-// Removing bodies from the engine (grains that left the domain, src/scenes/column/removal.cpp).
+// The engine's bodies as specs, and removing bodies (grains that left the domain,
+// src/scenes/column/removal.cpp).
 #include <cmath>
 
 #include "grains/engine.hpp"
 
 namespace talus {
 
-void Engine::remove_bodies(const std::vector<char>& gone) {
+std::vector<BodySpec> Engine::body_specs() const {
   const auto hb = host_copy(bodies);
   const auto hd = host_copy(disks);
-  const auto hs = host_copy(segments);
-  std::vector<BodySpec> keep;
+  std::vector<BodySpec> out;
   for (int k = 0; k < bodies.n; ++k) {
-    if (gone[k]) continue;
     BodySpec b;
     double area = 0;
     for (int i = hb.disk_begin(k); i < hb.disk_begin(k + 1); ++i) {
@@ -28,11 +27,25 @@ void Engine::remove_bodies(const std::vector<char>& gone) {
     b.fixed = hb.flags(k) & kFixed;
     b.frozen = hb.flags(k) & kRotationFrozen;
     b.material = hd.material(hb.disk_begin(k));
-    keep.push_back(b);
+    out.push_back(b);
   }
+  return out;
+}
+
+std::vector<SegmentSpec> Engine::segment_specs() const {
+  const auto hs = host_copy(segments);
   std::vector<SegmentSpec> segs;
   for (int k = 0; k < segments.n; ++k) segs.push_back({hs.ends(k, 0), hs.ends(k, 1), hs.ends(k, 2), hs.ends(k, 3), hs.material(k), hs.gate(k) != 0});
-  build(keep, segs);
+  return segs;
+}
+
+void Engine::remove_bodies(const std::vector<char>& gone) {
+  const auto hs = host_copy(segments);
+  std::vector<BodySpec> keep;
+  auto all = body_specs();
+  for (int k = 0; k < bodies.n; ++k)
+    if (!gone[k]) keep.push_back(all[k]);
+  build(keep, segment_specs());
   for (int k = 0; k < segments.n; ++k)
     if (!hs.active(k)) set_segment_active(k, false);
 }

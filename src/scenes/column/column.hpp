@@ -38,14 +38,24 @@ struct Column {
 double column_floor_end(const Deck& deck);
 // The grains of the column (run/seed), enough for the target height at the paper's porosity.
 Column draw_column(const Deck& deck);
-// Artificial disks (diameter = grain length) on a loose lattice above the floor; sets
-// col.wall_top, so it comes before box().
+// column/layer_height: the layers the sample is made in (1: the whole column at once), and
+// the first grain of layer k (grains are split in equal counts; k = layers: the end).
+int layer_count(const Deck& deck, const Column& c);
+size_t layer_begin(const Column& c, int layers, int k);
+// Artificial disks (diameter = grain length) of grains [begin, end) on a loose lattice whose
+// first row stands on y0.
+std::vector<BodySpec> lattice_rows(const Deck& deck, const Column& col, size_t begin, size_t end, double y0);
+// The first layer's lattice on the floor; sets col.wall_top, so it comes before box().
 std::vector<BodySpec> lattice_of_disks(const Deck& deck, Column& col);
 // The box's walls, by segment index.
 enum Wall { kFloor = 0, kLeftWall = 1, kGate = 2, kFloorEnd = 3 };
 std::vector<SegmentSpec> box(const Column& c);
-// The drawn grains at the deposit's disk centres, rotation frozen.
-std::vector<BodySpec> replace_by_grains(const Deck& deck, const Column& col, const HostState& s);
+// The drawn grains at the deposit's disk centres (bodies from `begin` on, the engine's first
+// body being grain `offset`), rotation frozen.
+std::vector<BodySpec> replace_by_grains(const Deck& deck, const Column& col, std::vector<BodySpec> bodies,
+                                        size_t begin, size_t offset = 0);
+// Grain k of the column at rest at (x, y, angle), as the engine holds the settled grains.
+BodySpec settled_grain(const Deck& deck, const Column& col, size_t k, double x, double y, double angle);
 
 // --- sample_cache.cpp
 
@@ -114,7 +124,8 @@ enum StageMark {
   kWindowStart = 4,   // start of the current settling window (column/settle_window)
   kWindowHeight = 5,  // the mean height then
   kReleaseStep = 6,   // the release's step: the collapse's series rows count from it
-  kStageMarks = 7
+  kLayer = 7,         // the layer being made (column/layer_height; 0 in older checkpoints)
+  kStageMarks = 8
 };
 
 // What the stages of one column run share.
@@ -126,6 +137,9 @@ struct ColumnRun {
   EngineSettings collapse_settings;  // the preparation has its own: back at the release
   double collapse_dt = 0;
   std::vector<double> x_release, y_release;  // the released column: "moving" grains moved from it
+  // A layered preparation's grains buried under the fixed layer, out of the engine (which
+  // holds the grains from parked.size() on); at rest and fixed, they change no more.
+  std::vector<BodySpec> parked;
   ImmersedFluid* fluid = nullptr;  // an immersed collapse's, owned by its stepper
   double g_star = 0, tau = 0;      // reduced gravity and sqrt(2 H0 / g*), set at the collapse
   // The current stage's start (for its report) and how it ended.
@@ -136,6 +150,9 @@ struct ColumnRun {
 
 // Simulation::stage of the stage named deposit, settle_frozen, settle_free or collapse.
 int stage_index(const std::string& name);
+// A restart inside a layered preparation: the grains parked under its fixed layer, from
+// the run's layers_parked.h5.
+void load_parked(ColumnRun& run);
 // Runs the stages from sim.stage on (`resumed`: from a checkpoint written inside it);
 // 3 if interrupted, else 0.
 int run_stages(ColumnRun& run, bool resumed);

@@ -50,27 +50,53 @@ Column draw_column(const Deck& deck) {
   return c;
 }
 
-// Artificial disks (diameter = grain length) on a loose lattice above the floor.
-std::vector<BodySpec> lattice_of_disks(const Deck& deck, Column& col) {
-  std::mt19937_64 rng(deck.integer("run/seed") + 7777);
+int layer_count(const Deck& deck, const Column& c) {
+  const double h = deck.num("column/layer_height");
+  return h > 0 ? std::max(1, int(std::ceil(c.H0_target / h - 1e-9))) : 1;
+}
+
+size_t layer_begin(const Column& c, int layers, int k) { return c.grains.size() * size_t(k) / size_t(layers); }
+
+namespace {
+// The lattice's pitch: a disk of the longest grain's length with 5 % to spare.
+double lattice_pitch(const Column& col) {
   double lmax = 0;
   for (const auto& g : col.grains) lmax = std::max(lmax, g.disks * g.diameter);
-  const double s = 1.05 * lmax;
+  return 1.05 * lmax;
+}
+}  // namespace
+
+std::vector<BodySpec> lattice_rows(const Deck& deck, const Column& col, size_t begin, size_t end, double y0) {
+  // Each grain's jitter is its own draw of one sequence, whichever layer it is in.
+  std::mt19937_64 rng(deck.integer("run/seed") + 7777);
+  for (size_t i = 0; i < begin; ++i) rng();
+  const double s = lattice_pitch(col);
   const int ncols = std::max(1, int(col.L0 / s));
   const double pitch = col.L0 / ncols;
   std::vector<BodySpec> out;
-  for (size_t i = 0; i < col.grains.size(); ++i) {
+  for (size_t i = begin; i < end; ++i) {
     BodySpec b;
     const auto& g = col.grains[i];
     b.radii = {0.5 * g.disks * g.diameter};
-    int row = int(i) / ncols, cc = int(i) % ncols;
+    const int row = int(i - begin) / ncols, cc = int(i - begin) % ncols;
     b.x = (cc + 0.5) * pitch + 0.5 * (pitch - 2 * b.radii[0]) * (uniform(rng) - 0.5);
-    b.y = 0.5 * s + row * s;
+    b.y = y0 + 0.5 * s + row * s;
     b.density = deck.num("physics/density");
     out.push_back(b);
   }
-  col.wall_top = out.empty() ? col.L0 : out.back().y + s;
   return out;
+}
+
+std::vector<BodySpec> lattice_of_disks(const Deck& deck, Column& col) {
+  const int layers = layer_count(deck, col);
+  const size_t n = col.grains.size();
+  const double s = lattice_pitch(col);
+  const int ncols = std::max(1, int(col.L0 / s));
+  // The walls reach the top of the whole column's lattice; a layered one stands each layer's
+  // lattice on the layers settled below, lower, and keeps a row a layer to spare.
+  col.wall_top = n == 0 ? col.L0 : 0.5 * s + double((n - 1) / ncols) * s + s;
+  if (layers > 1) col.wall_top += layers * s;
+  return lattice_rows(deck, col, 0, layer_begin(col, layers, 1), 0.0);
 }
 
 std::vector<SegmentSpec> box(const Column& c) {
@@ -80,20 +106,30 @@ std::vector<SegmentSpec> box(const Column& c) {
           {c.floor_end, 0.0, c.floor_end, c.wall_top, 1, false}};  // end of the floor
 }
 
-std::vector<BodySpec> replace_by_grains(const Deck& deck, const Column& col, const HostState& s) {
-  std::vector<BodySpec> out;
-  for (size_t k = 0; k < col.grains.size(); ++k) {
-    const auto& g = col.grains[k];
+BodySpec settled_grain(const Deck& deck, const Column& col, size_t k, double x, double y, double angle) {
+  BodySpec b;
+  b.radii.assign(col.grains[k].disks, 0.5 * col.grains[k].diameter);
+  b.x = x;
+  b.y = y;
+  b.angle = angle;
+  b.density = deck.num("physics/density");
+  return b;
+}
+
+std::vector<BodySpec> replace_by_grains(const Deck& deck, const Column& col, std::vector<BodySpec> bodies,
+                                        size_t begin, size_t offset) {
+  for (size_t k = begin; k < bodies.size(); ++k) {
+    const auto& g = col.grains[offset + k];
     BodySpec b;
     b.radii.assign(g.disks, 0.5 * g.diameter);
-    b.x = s.bx[k];
-    b.y = s.by[k];
+    b.x = bodies[k].x;
+    b.y = bodies[k].y;
     b.angle = g.angle;
     b.density = deck.num("physics/density");
     b.frozen = true;
-    out.push_back(b);
+    bodies[k] = b;
   }
-  return out;
+  return bodies;
 }
 
 }  // namespace talus

@@ -55,6 +55,9 @@ std::string sample_key(const Deck& deck) {
     os << ";acc" << deck.text("nscd/acceleration");
   // Older keys stay as they were: the preparation's damping enters only when on.
   if (deck.num("column/preparation_damping") > 0) os << ";damping" << deck.num("column/preparation_damping");
+  if (deck.num("column/layer_height") > 0)
+    os << ";layers" << deck.num("column/layer_height") << ";" << deck.num("column/layer_final_settle") << ";"
+       << deck.integer("column/layers_free");
   // nscd/fused_sweep is left out: it gives the same result bit for bit.
   // FNV-1a: a stable name for the sample file.
   unsigned long long h = 1469598103934665603ull;

@@ -129,6 +129,7 @@ int run_column(Simulation& sim, bool restart) {
   record_column_series(run);
   const bool resumed = start_column(run, restart);
   if (!(resumed && sim.stage == stage_index("collapse"))) use_preparation_settings(run);
+  if (resumed && sim.stage < stage_index("collapse")) load_parked(run);
   return run_stages(run, resumed);
 }
 

@@ -1,6 +1,7 @@
 // The column's stages, run in order from the one a run starts in: each has an entry
 // action (every time it runs, a resume inside it included), an end condition with a time
 // limit, and an exit action once either is reached (not when interrupted).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iterator>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "coupling/immersed_stepper.hpp"
+#include "io/atomic.hpp"
 #include "io/h5.hpp"
 #include "scenes/column/column.hpp"
 
@@ -40,8 +42,80 @@ bool settled(ColumnRun& run) {
   m[kWindowHeight] = z;
   return still;
 }
+// --- layers (column/layer_height)
+
+int layers(const ColumnRun& run) { return layer_count(run.sim.deck, run.col); }
+int layer(const ColumnRun& run) { return int(run.sim.stage_marks[kLayer]); }
+// After its last layer a layered column settles freely as a whole (kLayer = layers).
+bool whole_column(const ColumnRun& run) { return layers(run) > 1 && layer(run) >= layers(run); }
+// Held fixed while a layer is made: the grains of the layers below the column/layers_free
+// settled ones it lands on.
+size_t fixed_end(const ColumnRun& run) {
+  const int below = std::max(0, layer(run) - int(run.sim.deck.integer("column/layers_free")));
+  return layer_begin(run.col, layers(run), below);
+}
+
+// Out of the engine while a layer is made: the grains under the fixed layer below the free ones.
+size_t park_end(const ColumnRun& run) {
+  if (whole_column(run)) return 0;
+  const int below = std::max(0, layer(run) - int(run.sim.deck.integer("column/layers_free")) - 1);
+  return layer_begin(run.col, layers(run), below);
+}
+
+// The engine's bodies (the first is grain run.parked.size()) with the deck's density (a
+// spec's is mass / area, not bit for bit), the grains before `fixed` held fixed at rest.
+std::vector<BodySpec> settled_bodies(const ColumnRun& run, size_t fixed) {
+  auto b = run.sim.engine.body_specs();
+  const size_t offset = run.parked.size();
+  for (size_t k = 0; k < b.size(); ++k) {
+    b[k].density = run.sim.deck.num("physics/density");
+    b[k].fixed = offset + k < fixed;
+    if (b[k].fixed) b[k].vx = b[k].vy = b[k].omega = 0;
+  }
+  return b;
+}
+
+// The parked grains' positions, for a restart inside a layer: the file only grows, and a
+// parked grain never moves, so a checkpoint takes the first park_end() of them.
+std::string parked_path(const ColumnRun& run) { return run.sim.out.path("layers_parked.h5"); }
+void save_parked(const ColumnRun& run) {
+  if (!run.sim.out.writer()) return;
+  std::vector<double> x, y, a;
+  for (const BodySpec& b : run.parked) {
+    x.push_back(b.x);
+    y.push_back(b.y);
+    a.push_back(b.angle);
+  }
+  write_atomic_with(parked_path(run), [&](const std::string& tmp) {
+    h5::File f(tmp, true);
+    for (auto [name, v] : {std::pair<const char*, std::vector<double>*>{"x", &x}, {"y", &y}, {"angle", &a}})
+      f.write(name, v->data(), {v->size()});
+  });
+}
+// Moves the bodies before park_end() out of `bodies` (the engine's, from settled_bodies).
+void park(ColumnRun& run, std::vector<BodySpec>& bodies) {
+  const size_t offset = run.parked.size(), n = park_end(run) > offset ? park_end(run) - offset : 0;
+  if (n == 0) return;
+  for (size_t i = 0; i < n; ++i) run.parked.push_back(bodies[i]);
+  bodies.erase(bodies.begin(), bodies.begin() + long(n));
+  save_parked(run);
+}
+
+void rebuild(ColumnRun& run, const std::vector<BodySpec>& bodies) {
+  Engine& e = run.sim.engine;
+  e.build(bodies, box(run.col));
+  const double mu_prep = run.sim.deck.num("column/preparation_friction");
+  e.set_friction(mu_prep, mu_prep);
+}
+std::string layer_text(const ColumnRun& run) {
+  if (whole_column(run)) return " (the whole column)";
+  return layers(run) > 1 ? " (layer " + std::to_string(layer(run) + 1) + " of " + std::to_string(layers(run)) + ")" : "";
+}
+
 double settle_limit(const ColumnRun& run) {
-  return run.sim.stage_marks[kStageStart] + run.sim.deck.num("column/settle_max_time");
+  const Deck& deck = run.sim.deck;
+  return run.sim.stage_marks[kStageStart] +
+         deck.num(whole_column(run) ? "column/layer_final_settle" : "column/settle_max_time");
 }
 
 // The collapse is over: past tau, E_k/(M g d) below column/rest_ke.
@@ -66,7 +140,7 @@ void report_settled(const ColumnRun& run) {
   const Simulation& sim = run.sim;
   const double ke = relative_ke(sim.engine, run.col.d);
   std::ostringstream os;
-  os << sim.stage_name << " ended at t = " << sim.time << " s, E_k/(M g d) = " << ke
+  os << sim.stage_name << layer_text(run) << " ended at t = " << sim.time << " s, E_k/(M g d) = " << ke
      << " (" << sim.step - run.steps0 << " steps, " << sim.total_steps_solved - run.solves0 << " sub-steps, "
      << sim.total_iterations - run.iterations0 << " iterations, " << sim.stepping_seconds - run.wall0 << " s)";
   sim.out.log(os.str());
@@ -80,16 +154,34 @@ void report_settled(const ColumnRun& run) {
   }
 }
 
-void enter_deposit(ColumnRun& run, bool) {
-  run.sim.out.log("deposit: " + std::to_string(run.col.grains.size()) + " artificial disks of the grains' lengths");
+// A layer after the first: its disks on a lattice standing on the settled layers, of which
+// all but the top one are held fixed.
+void enter_deposit(ColumnRun& run, bool resumed) {
+  const Column& col = run.col;
+  const int k = layer(run), n = layers(run);
+  const size_t begin = layer_begin(col, n, k), end = layer_begin(col, n, k + 1);
+  if (k > 0 && !resumed) {
+    auto bodies = settled_bodies(run, fixed_end(run));
+    // The free settled layers keep their orientation under the falling disks, as the
+    // grains of a column made at once do (their rotation is frozen in all but the last stage).
+    for (BodySpec& b : bodies) b.frozen = !b.fixed;
+    park(run, bodies);
+    const HostState s = host_state(run.sim.engine);
+    double top = 0;
+    for (size_t i = 0; i < s.dy.size(); ++i) top = std::max(top, s.dy[i] + s.dr[i]);
+    auto disks = lattice_rows(run.sim.deck, col, begin, end, top);
+    bodies.insert(bodies.end(), disks.begin(), disks.end());
+    rebuild(run, bodies);
+  }
+  run.sim.out.log("deposit" + layer_text(run) + ": " + std::to_string(end - begin) +
+                  " artificial disks of the grains' lengths");
 }
 // The grains replace the deposit's disks, in the preparation's friction.
 void leave_deposit(ColumnRun& run) {
   report_settled(run);
-  Engine& e = run.sim.engine;
-  e.build(replace_by_grains(run.sim.deck, run.col, host_state(e)), box(run.col));
-  const double mu_prep = run.sim.deck.num("column/preparation_friction");
-  e.set_friction(mu_prep, mu_prep);
+  const size_t offset = run.parked.size();
+  rebuild(run, replace_by_grains(run.sim.deck, run.col, settled_bodies(run, fixed_end(run)),
+                                 layer_begin(run.col, layers(run), layer(run)) - offset, offset));
 }
 
 void enter_settle_frozen(ColumnRun& run, bool) { run.sim.engine.set_rotation_frozen(true); }
@@ -98,8 +190,10 @@ void leave_settle_frozen(ColumnRun& run) {
   run.sim.engine.set_rotation_frozen(false);
 }
 
+// A layer's: the next one is deposited on it, or the whole column settles.
 void leave_settle_free(ColumnRun& run) {
   report_settled(run);
+  if (layers(run) > 1 && !whole_column(run)) return;
   if (run.sim.deck.flag("column/reuse_sample") && run.sim.out.writer()) save_sample(run.sample_path, run.sim.engine);
 }
 
@@ -130,8 +224,18 @@ void release(ColumnRun& run) {
   for (double r : s0.dr) solid += M_PI * r * r;
   sim.stage_marks[kH0] = H0;
   sim.stage_marks[kPorosity] = 1.0 - solid / (col.L0 * H0);
-  if (sim.out.writer()) save_sample(sim.out.path("sample.h5"), sim.engine);
+  if (sim.out.writer()) {
+    save_sample(sim.out.path("sample.h5"), sim.engine);
+    std::filesystem::remove(parked_path(run));  // a layered preparation's, no more needed
+  }
   sim.out.summary().set("sample.state_hash", state_hash(sim.engine));
+  sim.out.summary().set("sample.layers", layers(run));
+  // The grains' order <cos 2 theta> (0 isotropic, 1 all horizontal), and what making the
+  // sample cost in this invocation (0 when it came from the cache).
+  double order = 0;
+  for (double t : s0.ang) order += std::cos(2 * t) / double(std::max<size_t>(1, s0.ang.size()));
+  sim.out.summary().set("sample.order", order);
+  sim.out.summary().set("sample.stepping_seconds", sim.stepping_seconds);
   sim.engine.settings = run.collapse_settings;
   sim.dt = run.collapse_dt;
   sim.engine.set_friction(sim.engine.settings.mu_grain, sim.engine.settings.mu_wall);
@@ -245,9 +349,28 @@ int stage_index(const std::string& name) {
   throw std::logic_error("column: no stage " + name);
 }
 
+void load_parked(ColumnRun& run) {
+  run.parked.clear();
+  const size_t n = layers(run) > 1 ? park_end(run) : 0;
+  if (n == 0) return;
+  if (!std::filesystem::exists(parked_path(run)))
+    throw std::runtime_error("restart in layer " + std::to_string(layer(run) + 1) + " needs " + parked_path(run) +
+                             " (the layers below it): rerun the deck");
+  h5::File f(parked_path(run), false);
+  std::vector<double> x(f.dims("x")[0]), y(x.size()), a(x.size());
+  if (x.size() < n) throw std::runtime_error(parked_path(run) + " holds fewer grains than the checkpoint's layer: rerun the deck");
+  f.read("x", x.data());
+  f.read("y", y.data());
+  f.read("angle", a.data());
+  for (size_t k = 0; k < n; ++k) {
+    run.parked.push_back(settled_grain(run.sim.deck, run.col, k, x[k], y[k], a[k]));
+    run.parked.back().fixed = true;
+  }
+}
+
 int run_stages(ColumnRun& run, bool resumed) {
   Simulation& sim = run.sim;
-  const int first = sim.stage;
+  int first = sim.stage;
   for (int i = first; i < int(std::size(kStages)); ++i) {
     const ColumnStage& stage = kStages[i];
     if (i > first) sim.stage_marks[kStageStart] = sim.time;  // entered from the previous stage
@@ -261,6 +384,22 @@ int run_stages(ColumnRun& run, bool resumed) {
     run.result = sim.advance(stage.limit(run), [&] { return stage.done(run); });
     if (run.result == Simulation::Result::Interrupted) return 3;
     stage.leave(run);
+    if (i == stage_index("settle_free") && layers(run) > 1 && !whole_column(run)) {
+      // The next layer's deposit, or after the last one the whole column's free settling,
+      // none held fixed; every stage from here on is entered afresh.
+      sim.stage_marks[kLayer] += 1;
+      if (whole_column(run)) {
+        auto bodies = run.parked;
+        for (BodySpec& b : bodies) b.fixed = false;
+        auto above = settled_bodies(run, 0);
+        bodies.insert(bodies.end(), above.begin(), above.end());
+        run.parked.clear();
+        rebuild(run, bodies);
+        sim.out.log("settle_free (the whole column): none held fixed");
+      }
+      i = whole_column(run) ? stage_index("settle_free") - 1 : stage_index("deposit") - 1;
+      first = -1;
+    }
   }
   return 0;
 }
