@@ -10,5 +10,11 @@ talus:
     # warm-started solve and is never at rest undamped (the a = 2-height proxy: E_k/(M g d)
     # 0.022 and 0.22 at the end of its deposit and frozen settling; with 10/s, 5e-6 and 4e-6).
     preparation_damping: 10.0
+    # Made in 32 layers of L0/2 (docs/numerics.md, "In layers"): a stage solves about three
+    # layers, not 84,000 grains at once (made at once, the sample projected to 8-10 h on one
+    # core). Each layer's stage ends at rest or after 0.8 s: its disks land in about 0.4 s,
+    # then the solver's jitter keeps a deposit above settle_ke to any limit.
+    layer_height: 0.145
+    settle_max_time: 0.8
     width: 0.29
     aspect_ratio: 16

@@ -20,6 +20,9 @@ talus:
     # The sample is made at the dry decks' step (nscd/dt 1e-4), so a dry and an immersed run
     # of one seed start from the identical column (the sample key holds the preparation's step).
     preparation_dt: 1.0e-4
+    # Made in layers, as the dry deck's (inputs/dry/column_a16.yaml).
+    layer_height: 0.145
+    settle_max_time: 0.8
     width: 0.29
     aspect_ratio: 16
   fluid:

@@ -155,7 +155,8 @@ void report_settled(const ColumnRun& run) {
 }
 
 // A layer after the first: its disks on a lattice standing on the settled layers, of which
-// all but the top one are held fixed.
+// the top column/layers_free stay free, the one under them is held fixed and those under
+// that one are parked out of the engine.
 void enter_deposit(ColumnRun& run, bool resumed) {
   const Column& col = run.col;
   const int k = layer(run), n = layers(run);
