@@ -140,15 +140,16 @@ void report_settled(const ColumnRun& run) {
   const Simulation& sim = run.sim;
   const double ke = relative_ke(sim.engine, run.col.d);
   std::ostringstream os;
-  os << sim.stage_name << layer_text(run) << " ended at t = " << sim.time << " s, E_k/(M g d) = " << ke
+  os << sim.stage_name << " ended at t = " << sim.time << " s, E_k/(M g d) = " << ke
      << " (" << sim.step - run.steps0 << " steps, " << sim.total_steps_solved - run.solves0 << " sub-steps, "
      << sim.total_iterations - run.iterations0 << " iterations, " << sim.stepping_seconds - run.wall0 << " s)";
   sim.out.log(os.str());
   if (ke >= kStillMoving && sim.time >= settle_limit(run) - 0.5 * sim.dt) {
     std::ostringstream w;
-    w << "warning: " << sim.stage_name << " reached column/settle_max_time (" << sim.deck.num("column/settle_max_time")
+    const char* key = whole_column(run) ? "column/layer_final_settle" : "column/settle_max_time";
+    w << "warning: " << sim.stage_name << " reached " << key << " (" << sim.deck.num(key)
       << " s) still moving: E_k/(M g d) = " << ke << " (at rest below column/settle_ke = "
-      << sim.deck.num("column/settle_ke") << "); the sample is not at rest (raise column/settle_max_time, or column/preparation_damping if "
+      << sim.deck.num("column/settle_ke") << "); the sample is not at rest (raise " << key << ", or column/preparation_damping if "
          "E_k stops falling: a tall frictionless packing rings)";
     sim.out.log(w.str());
   }
@@ -376,7 +377,7 @@ int run_stages(ColumnRun& run, bool resumed) {
     const ColumnStage& stage = kStages[i];
     if (i > first) sim.stage_marks[kStageStart] = sim.time;  // entered from the previous stage
     sim.stage = i;
-    sim.stage_name = stage.name;
+    sim.stage_name = stage.name + layer_text(run);  // "deposit (layer 2 of 32)"
     if (stage.enter) stage.enter(run, resumed && i == first);
     run.steps0 = sim.step;
     run.solves0 = sim.total_steps_solved;
