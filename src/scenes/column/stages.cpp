@@ -108,6 +108,7 @@ void rebuild(ColumnRun& run, const std::vector<BodySpec>& bodies) {
   e.set_friction(mu_prep, mu_prep);
 }
 std::string layer_text(const ColumnRun& run) {
+  if (run.sim.stage >= stage_index("collapse")) return "";
   if (whole_column(run)) return " (the whole column)";
   return layers(run) > 1 ? " (layer " + std::to_string(layer(run) + 1) + " of " + std::to_string(layers(run)) + ")" : "";
 }
