@@ -119,13 +119,7 @@ BodySpec settled_grain(const Deck& deck, const Column& col, size_t k, double x, 
 std::vector<BodySpec> replace_by_grains(const Deck& deck, const Column& col, std::vector<BodySpec> bodies,
                                         size_t begin, size_t offset) {
   for (size_t k = begin; k < bodies.size(); ++k) {
-    const auto& g = col.grains[offset + k];
-    BodySpec b;
-    b.radii.assign(g.disks, 0.5 * g.diameter);
-    b.x = bodies[k].x;
-    b.y = bodies[k].y;
-    b.angle = g.angle;
-    b.density = deck.num("physics/density");
+    BodySpec b = settled_grain(deck, col, offset + k, bodies[k].x, bodies[k].y, col.grains[offset + k].angle);
     b.frozen = true;
     bodies[k] = b;
   }
