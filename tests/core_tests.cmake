@@ -110,6 +110,16 @@ add_test(NAME sample_layers_keep_statistics
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/prep_layers.py $<TARGET_FILE:talus>
                  ${TALUS_DECKS_OK}/wide_column.yaml ${CMAKE_CURRENT_BINARY_DIR}/out/sample_layers 0.02)
 set_tests_properties(sample_layers_keep_statistics PROPERTIES LABELS "physics" ENVIRONMENT "${TALUS_TEST_ENV}")
+# A 1.2 m column made in 20 layers (column/layer_carry: all) is released at rest: the median
+# E_k/(M g d) of the whole column's last 0.1 s below 1e-2 (seeds 1-3: 2e-4 to 1.8e-3) and the
+# largest overlap measured from sample.h5's positions below 0.04 d (0.013-0.016 d). Its lower
+# layers never held the weight of the ones above: freed from zero impulses and solved to
+# nscd/tol (as before) it rings at 0.092 and overlaps 0.050 d; with the forces carried but
+# to nscd/tol 0.017, to layer_final_tol but not carried 0.020: each fails.
+add_test(NAME sample_layers_release_at_rest
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/prep_layers_release.py $<TARGET_FILE:talus>
+                 ${TALUS_DECKS_OK}/tall_layered_column.yaml ${CMAKE_CURRENT_BINARY_DIR}/out/sample_layers_release 1e-2 0.04)
+set_tests_properties(sample_layers_release_at_rest PROPERTIES LABELS "physics" ENVIRONMENT "${TALUS_TEST_ENV}")
 # Layered, the tiny column is made in 3 layers; with no free layer under a new one the first
 # is parked out of the engine under the fixed second while the third is made: a run stopped
 # in the first layer, in the third's deposit and frozen settling (steps 6500, 7500, from
@@ -119,6 +129,15 @@ talus_script_test(restart_equals_uninterrupted_layers restart.cmake DEFS DECK=${
                   "SETS=column/layer_height=0.01|column/layers_free=0" "EXTRA_STOPS=6500|7500|9000" LABELS regression)
 talus_script_test(determinism_threads_layers determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
                   "SETS=column/layer_height=0.01" LABELS physics regression)
+# ... and with every layer's rebuild started from the carried forces (column/layer_carry; the
+# top layer left free, so a rebuild has live contacts to carry): stopped in the second
+# layer's frozen settling, in the third's deposit (the first layer's forces from
+# layers_contacts.h5) and in the whole column's settling.
+talus_script_test(restart_equals_uninterrupted_layers_carry restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
+                  "SETS=column/layer_height=0.01|column/layer_carry=all" "EXTRA_STOPS=5000|7000|9400"
+                  LABELS regression)
+talus_script_test(determinism_threads_layers_carry determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
+                  "SETS=column/layer_height=0.01|column/layer_carry=all" LABELS physics regression)
 
 # The theta0 = 0 brick-wall column barely collapses; the random one does.
 talus_script_test(brick_wall_barely_collapses brick_wall.cmake DEFS DECK=${TALUS_DECKS_OK}/wide_column.yaml

@@ -23,6 +23,12 @@ talus:
     # Made in layers, as the dry deck's (inputs/dry/column_a16.yaml).
     layer_height: 0.145
     settle_max_time: 0.8
+    # The whole column then settles at most 0.3 s to layer_final_tol (a 2 m column 0.05 m wide
+    # in 20 layers: at rest, E_k/(M g d) 2e-5, after 0.3 s; to nscd/tol it still crept after 1 s).
+    layer_final_settle: 0.3
+    # Every layer's rebuild starts from the carried contact forces: the quieter release
+    # (docs/numerics.md, "In layers").
+    layer_carry: all
     width: 0.29
     aspect_ratio: 16
   fluid:

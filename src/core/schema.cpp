@@ -203,6 +203,15 @@ void grain_schema(Schema& s) {
   s.num("column/layer_final_settle", 0.2,
         "with layer_height: the longest free settling of the whole column, none held fixed, after its last "
         "layer's stages (s)", 0.0, 1e3);
+  s.text("column/layer_carry", "final",
+         "with layer_height: which rebuilds start from the contact forces carried by grain: final (the whole "
+         "column's freeing, each force times the growth of the mass above it) or all (every layer's too: a "
+         "quieter release of a tall column, a looser packing; docs/numerics.md, \"In layers\")",
+         {"final", "all"});
+  s.num("column/layer_final_tol", 1e-8,
+        "with layer_height: nscd/tol of the whole column's free settling (m; 0: the preparation's); the "
+        "legacy check every iteration stops early in a tall column, which then creeps into itself "
+        "(docs/numerics.md, \"In layers\")", 0.0, 1.0);
   s.num("column/settle_ke", 1e-5, "a settling stage ends when E_k/(M g d) is below this", 1e-14, 1.0);
   s.num("column/settle_max_time", 2.0, "longest time of one settling stage (s)", 1e-3, 1e3);
   s.num("column/settle_drop", 0.0,

@@ -88,6 +88,7 @@ void Engine::build(const std::vector<BodySpec>& specs, const std::vector<Segment
   contacts = Contacts();
   neighbours_.invalidate();
   warm.n = 0;
+  seeded_ = false;
   nscd_.keep_colours = false;  // other bodies: no colouring derived from the last
   refresh_disks(bodies, disks);
 }
@@ -231,8 +232,9 @@ void Engine::substep(double dt, int level, StepStats& st) {
   // The same contact keys as the last solve (sorted rows): the incidence lists and the
   // colours depend on nothing else, so the solver keeps them.
   const int persisting = warm_start(dt);
-  nscd_.same_topology = persisting == contacts.n && warm.n == contacts.n;
-  nscd_.keep_colours = warm.n > 0;  // no warm start across a rebuild: colour afresh too
+  nscd_.same_topology = !seeded_ && persisting == contacts.n && warm.n == contacts.n;
+  nscd_.keep_colours = !seeded_ && warm.n > 0;  // no warm start across a rebuild: colour afresh too
+  seeded_ = false;
   const bool may_split = level < settings.max_splits;
   if (may_split) {
     if (int(v_start_.extent(0)) != bodies.n) v_start_ = vec3_v("Engine::v_start", bodies.n);

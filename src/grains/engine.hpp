@@ -100,6 +100,19 @@ class Engine {
   // them: the column's layered preparation); densities are mass / area.
   std::vector<BodySpec> body_specs() const;
   std::vector<SegmentSpec> segment_specs() const;
+  // A warm-start impulse by what it touches, not by contact key: keys are disk indices,
+  // which a rebuild with other bodies renumbers (the column's layered preparation carries
+  // them across its rebuilds).
+  struct CarriedImpulse {
+    int body_a = 0, disk_a = 0;  // a body index and a disk within it
+    int body_b = 0, disk_b = 0;  // body_b < 0: wall segment disk_b
+    double fn = 0, ft = 0;       // the contact's mean force over its step (impulse / dt)
+    double y = 0;                // the contact's height (mean of the disk centres, or the disk's)
+  };
+  std::vector<CarriedImpulse> carried_impulses() const;  // the warm start's
+  // The next warm start from these (bodies by their present index, impulses for dt;
+  // pairs whose disk order the indices reverse are dropped); the next solve colours afresh.
+  void seed_warm_start(const std::vector<CarriedImpulse>& c, double dt);
   Colouring& colouring() { return nscd_.colouring; }  // its last colouring is checkpointed
   const Colouring& colouring() const { return nscd_.colouring; }
   const Nscd& solver() const { return nscd_; }  // its last solve's state (diagnostics, tests)
@@ -136,6 +149,7 @@ class Engine {
   Detector detector_;
   NeighbourList neighbours_;
   Nscd nscd_;
+  bool seeded_ = false;  // the warm start came from seed_warm_start: colour and list afresh
   vec3_v v_start_;  // velocities at the start of a sub-step, for a split
 };
 

@@ -1,5 +1,6 @@
-// The engine's bodies as specs, and removing bodies (grains that left the domain,
-// src/scenes/column/removal.cpp).
+// The engine's bodies as specs, removing bodies (grains that left the domain,
+// src/scenes/column/removal.cpp) and the warm start by body (a rebuild with other bodies).
+#include <algorithm>
 #include <cmath>
 
 #include "grains/engine.hpp"
@@ -48,6 +49,77 @@ void Engine::remove_bodies(const std::vector<char>& gone) {
   build(keep, segment_specs());
   for (int k = 0; k < segments.n; ++k)
     if (!hs.active(k)) set_segment_active(k, false);
+}
+
+std::vector<Engine::CarriedImpulse> Engine::carried_impulses() const {
+  std::vector<CarriedImpulse> out;
+  if (warm.n == 0 || warm.dt <= 0) return out;
+  const auto hb = host_copy(bodies);
+  const auto hd = host_copy(disks);
+  auto key = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), warm.key);
+  auto R = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), warm.impulse);
+  const long long stride = disks.n + segments.n;
+  for (int k = 0; k < warm.n; ++k) {
+    const int i = int(key(k) / stride), col = int(key(k) % stride);
+    CarriedImpulse c;
+    c.body_a = hd.body(i);
+    c.disk_a = i - hb.disk_begin(c.body_a);
+    if (col < disks.n) {
+      c.body_b = hd.body(col);
+      c.disk_b = col - hb.disk_begin(c.body_b);
+      c.y = 0.5 * (hd.x(i, 1) + hd.x(col, 1));
+    } else {
+      c.body_b = -1;
+      c.disk_b = col - disks.n;
+      c.y = hd.x(i, 1);
+    }
+    c.fn = R(k, 0) / warm.dt;
+    c.ft = R(k, 1) / warm.dt;
+    out.push_back(c);
+  }
+  return out;
+}
+
+void Engine::seed_warm_start(const std::vector<CarriedImpulse>& carried, double dt) {
+  const auto hb = host_copy(bodies);
+  const long long stride = disks.n + segments.n;
+  auto disk = [&](int b, int m) { return hb.disk_begin(b) + m; };
+  auto valid = [&](int b, int m) { return b >= 0 && b < bodies.n && m >= 0 && disk(b, m) < hb.disk_begin(b + 1); };
+  std::vector<std::pair<long long, int>> order;  // key, record
+  for (size_t r = 0; r < carried.size(); ++r) {
+    const CarriedImpulse& c = carried[r];
+    if (!valid(c.body_a, c.disk_a)) continue;
+    const long long i = disk(c.body_a, c.disk_a);
+    long long col;
+    if (c.body_b < 0) {
+      if (c.disk_b < 0 || c.disk_b >= segments.n) continue;
+      col = disks.n + c.disk_b;
+    } else {
+      if (!valid(c.body_b, c.disk_b)) continue;
+      col = disk(c.body_b, c.disk_b);
+      if (col <= i) continue;  // the detector's side a is the lower disk index
+    }
+    order.emplace_back(i * stride + col, int(r));
+  }
+  std::sort(order.begin(), order.end());
+  order.erase(std::unique(order.begin(), order.end(), [](auto& a, auto& b) { return a.first == b.first; }), order.end());
+  const int n = int(order.size());
+  if (int(warm.key.extent(0)) < n) {
+    warm.key = key_v("Engine::old_key", n);
+    warm.impulse = vec2_v("Engine::old_impulse", n);
+  }
+  auto key = Kokkos::create_mirror_view(warm.key);
+  auto R = Kokkos::create_mirror_view(warm.impulse);
+  for (int k = 0; k < n; ++k) {
+    key(k) = order[k].first;
+    R(k, 0) = carried[order[k].second].fn * dt;
+    R(k, 1) = carried[order[k].second].ft * dt;
+  }
+  Kokkos::deep_copy(warm.key, key);
+  Kokkos::deep_copy(warm.impulse, R);
+  warm.n = n;
+  warm.dt = dt;
+  seeded_ = n > 0;
 }
 
 }  // namespace talus

@@ -4,6 +4,7 @@
 //                     replace the deposit's disks
 //   sample_cache.cpp  the cache key of a sample, its save and load
 //   stages.cpp        the stage sequence: deposit, settle_frozen, settle_free, collapse
+//   layer_contacts.cpp a layered preparation's contact forces carried across its rebuilds
 //   measures.cpp      E_k and heights of the packing, front, fabric, profile, the collapse's summary
 //   removal.cpp       grains leaving the domain (column/open_end)
 //   scene.cpp         run_column: the start (fresh, cached sample, restart) and the deck check
@@ -66,6 +67,28 @@ std::vector<BodySpec> load_sample(const std::string& path, double density);
 // The settled state (velocities, warm start, colours) into e, built from the sample's
 // bodies: false for a sample made before it was saved (positions only: released from rest).
 bool load_sample_state(const std::string& path, Engine& e);
+
+// --- layer_contacts.cpp
+
+// A contact's force by the column's grain indices (a rebuild renumbers the engine's disks).
+struct LayerContact {
+  long a = 0, b = 0;           // grains; b < 0: a wall, segment disk_b
+  int disk_a = 0, disk_b = 0;  // disks within them
+  double fn = 0, ft = 0;       // its force (impulse / dt)
+  double y = 0, load = 0;      // its height and the movable mass above it then
+};
+struct ColumnRun;
+// The engine's warm start among its first `grains` bodies (settled grains, not a deposit's disks).
+std::vector<LayerContact> layer_contacts(const ColumnRun& run, size_t grains);
+// The next warm start from these, for the grains in the engine; `by_load`: each force times
+// the growth of the movable mass above it since it was taken.
+void seed_layer_contacts(ColumnRun& run, const std::vector<LayerContact>& contacts, bool by_load);
+// Moves the contacts between grains before `fixed` (held fixed from now on, so their forces
+// change no more) from `live` to run.settled_contacts and layers_contacts.h5 (which only grows).
+void settle_layer_contacts(ColumnRun& run, std::vector<LayerContact>& live, size_t fixed);
+// A restart inside a layer: run.settled_contacts between grains before `fixed`, from the file.
+void load_layer_contacts(ColumnRun& run, size_t fixed);
+std::string layer_contacts_path(const ColumnRun& run);  // that file, in the run's folder
 
 // --- measures.cpp
 
@@ -140,6 +163,9 @@ struct ColumnRun {
   // A layered preparation's grains buried under the fixed layer, out of the engine (which
   // holds the grains from parked.size() on); at rest and fixed, they change no more.
   std::vector<BodySpec> parked;
+  // Their contacts' forces (and those under the fixed layer) when they were last solved,
+  // for the whole column's warm start.
+  std::vector<LayerContact> settled_contacts;
   ImmersedFluid* fluid = nullptr;  // an immersed collapse's, owned by its stepper
   double g_star = 0, tau = 0;      // reduced gravity and sqrt(2 H0 / g*), set at the collapse
   // The current stage's start (for its report) and how it ended.

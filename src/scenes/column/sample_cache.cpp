@@ -57,7 +57,7 @@ std::string sample_key(const Deck& deck) {
   if (deck.num("column/preparation_damping") > 0) os << ";damping" << deck.num("column/preparation_damping");
   if (deck.num("column/layer_height") > 0)
     os << ";layers" << deck.num("column/layer_height") << ";" << deck.num("column/layer_final_settle") << ";"
-       << deck.integer("column/layers_free");
+       << deck.integer("column/layers_free") << ";carried" << deck.text("column/layer_carry") << deck.num("column/layer_final_tol");  // the forces carried across the rebuilds
   // nscd/fused_sweep is left out: it gives the same result bit for bit.
   // FNV-1a: a stable name for the sample file.
   unsigned long long h = 1469598103934665603ull;

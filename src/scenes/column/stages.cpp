@@ -55,6 +55,9 @@ size_t fixed_end(const ColumnRun& run) {
   return layer_begin(run.col, layers(run), below);
 }
 
+// column/layer_carry: every rebuild starts from the carried forces, not only the last.
+bool carry_all(const ColumnRun& run) { return run.sim.deck.text("column/layer_carry") == "all"; }
+
 // Out of the engine while a layer is made: the grains under the fixed layer below the free ones.
 size_t park_end(const ColumnRun& run) {
   if (whole_column(run)) return 0;
@@ -168,6 +171,8 @@ void enter_deposit(ColumnRun& run, bool resumed) {
     // The free settled layers keep their orientation under the falling disks, as the
     // grains of a column made at once do (their rotation is frozen in all but the last stage).
     for (BodySpec& b : bodies) b.frozen = !b.fixed;
+    auto contacts = layer_contacts(run, bodies.size());
+    settle_layer_contacts(run, contacts, fixed_end(run));
     park(run, bodies);
     const HostState s = host_state(run.sim.engine);
     double top = 0;
@@ -175,6 +180,7 @@ void enter_deposit(ColumnRun& run, bool resumed) {
     auto disks = lattice_rows(run.sim.deck, col, begin, end, top);
     bodies.insert(bodies.end(), disks.begin(), disks.end());
     rebuild(run, bodies);
+    if (carry_all(run)) seed_layer_contacts(run, contacts, false);
   }
   run.sim.out.log("deposit" + layer_text(run) + ": " + std::to_string(end - begin) +
                   " artificial disks of the grains' lengths");
@@ -182,9 +188,10 @@ void enter_deposit(ColumnRun& run, bool resumed) {
 // The grains replace the deposit's disks, in the preparation's friction.
 void leave_deposit(ColumnRun& run) {
   report_settled(run);
-  const size_t offset = run.parked.size();
-  rebuild(run, replace_by_grains(run.sim.deck, run.col, settled_bodies(run, fixed_end(run)),
-                                 layer_begin(run.col, layers(run), layer(run)) - offset, offset));
+  const size_t offset = run.parked.size(), begin = layer_begin(run.col, layers(run), layer(run)) - offset;
+  const auto contacts = carry_all(run) ? layer_contacts(run, begin) : std::vector<LayerContact>{};
+  rebuild(run, replace_by_grains(run.sim.deck, run.col, settled_bodies(run, fixed_end(run)), begin, offset));
+  if (carry_all(run)) seed_layer_contacts(run, contacts, false);
 }
 
 void enter_settle_frozen(ColumnRun& run, bool) { run.sim.engine.set_rotation_frozen(true); }
@@ -193,6 +200,13 @@ void leave_settle_frozen(ColumnRun& run) {
   run.sim.engine.set_rotation_frozen(false);
 }
 
+// The whole column's, to a tighter tolerance: checked every iteration against the change of
+// that iteration, the legacy solve stops after a few where the column is thousands of
+// disks high, and the column creeps into itself (docs/numerics.md, "In layers").
+void enter_settle_free(ColumnRun& run, bool) {
+  const double tol = run.sim.deck.num("column/layer_final_tol");
+  if (whole_column(run) && tol > 0) run.sim.engine.settings.tol = tol;
+}
 // A layer's: the next one is deposited on it, or the whole column settles.
 void leave_settle_free(ColumnRun& run) {
   report_settled(run);
@@ -230,6 +244,7 @@ void release(ColumnRun& run) {
   if (sim.out.writer()) {
     save_sample(sim.out.path("sample.h5"), sim.engine);
     std::filesystem::remove(parked_path(run));  // a layered preparation's, no more needed
+    std::filesystem::remove(layer_contacts_path(run));
   }
   sim.out.summary().set("sample.state_hash", state_hash(sim.engine));
   sim.out.summary().set("sample.layers", layers(run));
@@ -340,7 +355,7 @@ struct ColumnStage {
 const ColumnStage kStages[] = {
     {"deposit", enter_deposit, settled, settle_limit, leave_deposit},
     {"settle_frozen", enter_settle_frozen, settled, settle_limit, leave_settle_frozen},
-    {"settle_free", nullptr, settled, settle_limit, leave_settle_free},
+    {"settle_free", enter_settle_free, settled, settle_limit, leave_settle_free},
     {"collapse", enter_collapse, at_rest, collapse_limit, leave_collapse},
 };
 
@@ -354,6 +369,8 @@ int stage_index(const std::string& name) {
 
 void load_parked(ColumnRun& run) {
   run.parked.clear();
+  run.settled_contacts.clear();
+  if (layers(run) > 1 && !whole_column(run)) load_layer_contacts(run, fixed_end(run));
   const size_t n = layers(run) > 1 ? park_end(run) : 0;
   if (n == 0) return;
   if (!std::filesystem::exists(parked_path(run)))
@@ -395,10 +412,15 @@ int run_stages(ColumnRun& run, bool resumed) {
         auto bodies = run.parked;
         for (BodySpec& b : bodies) b.fixed = false;
         auto above = settled_bodies(run, 0);
+        auto contacts = layer_contacts(run, above.size());
+        contacts.insert(contacts.end(), run.settled_contacts.begin(), run.settled_contacts.end());
         bodies.insert(bodies.end(), above.begin(), above.end());
         run.parked.clear();
+        run.settled_contacts.clear();
         rebuild(run, bodies);
-        sim.out.log("settle_free (the whole column): none held fixed");
+        seed_layer_contacts(run, contacts, true);
+        sim.out.log("settle_free (the whole column): none held fixed; " + std::to_string(sim.engine.warm.n) +
+                    " contacts start from their last forces times the growth of the mass above them");
       }
       i = whole_column(run) ? stage_index("settle_free") - 1 : stage_index("deposit") - 1;
       first = -1;
