@@ -185,6 +185,13 @@ target_include_directories(h5_edit SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(h5_edit PRIVATE ${HDF5_C_LIBRARIES} MPI::MPI_CXX)
 talus_script_test(restart_immersed restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_immersed.yaml FLUID=1
                   H5EDIT=$<TARGET_FILE:h5_edit> LABELS regression coupling)
+# ... and stopped by SIGTERM and by SIGINT at an arbitrary step of its collapse (sent once
+# the progress shows the collapse): exit 3 with a checkpoint, then bit for bit (hashes and
+# series.csv). With SIGINT left unhandled the run dies (exit -2) and the test fails.
+add_test(NAME restart_immersed_signals
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/signal_restart.py $<TARGET_FILE:talus>
+                 ${TALUS_DECKS_OK}/tiny_immersed.yaml ${CMAKE_CURRENT_BINARY_DIR}/out/restart_immersed_signals)
+set_tests_properties(restart_immersed_signals PROPERTIES LABELS "regression;coupling" ENVIRONMENT "${TALUS_TEST_ENV}")
 # ... with one fluid step per 2 grain steps: the stop one step after the late one falls
 # between two fluid steps, which resume in phase (counted from the checkpointed release step).
 talus_script_test(restart_immersed_two_grain_steps restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_immersed.yaml
