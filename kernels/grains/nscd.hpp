@@ -32,7 +32,7 @@ struct NscdOptions {
   bool stagnation_exit = false;   // stop early when the cap cannot be beaten
   bool cycle_exit = false;        // stop when the measured change repeats exactly
   int plateau_window = 0;         // stop when the change has not halved in this many iterations (0: off)
-  bool fused = false;             // full iterations between checks in one launch
+  bool fused = false;             // full iterations between checks in one launch (host threads, > 1)
   bool incremental_colours = false;  // persisting contacts keep their colours
   double band_height = 0;         // sweep band by band of this height (m), then by colour (0: by colour)
   bool nesterov = false;          // momentum between checks (not with the active set)
@@ -54,6 +54,8 @@ struct NscdStats {
   bool topology_reused = false;  // incidence and colours kept from the last solve
   int held_by = 0;           // unconverged: bodies whose last measured change was >= tol
   bool tail = false;         // the active set was switched on for a stalled tail
+  int fused_launches = 0;    // fused launches (nscd/fused_sweep), and those that stalled
+  int fused_stalls = 0;
 };
 
 // Gauss-Seidel with friction can lock into a cycle: the measured change then repeats
@@ -85,6 +87,7 @@ struct Nscd {
   vec3_v v_prev;   // body velocities at the start of a measured iteration
   vec2_v r_next;   // Jacobi: new impulses
   Momentum momentum_;
+  FusedGuard fused_guard_;
   std::vector<int> colour_lo_, active_lo_;  // host copies of the colour offsets
   int inline_max_ = 0;  // colours up to this size are swept inline (host threads only)
   real_v proj_g_, proj_P_;  // projection: predicted gaps and position impulses, sweep order
@@ -279,6 +282,7 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
   gather(b, c);  // warm-started impulses act on the free velocities
   if (c.n == 0) return st;
   const bool gs = opt.solver == "gauss_seidel";
+  fused_guard_.next_solve();
   if (gs && !colours_valid_) {
     colour(b, c, opt.incremental_colours && keep_colours);
   } else if (gs && opt.band_height > 0) {
@@ -298,6 +302,8 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
   if (int(v_prev.extent(0)) != b.n) v_prev = vec3_v("Nscd::v_prev", b.n);
   const int k = std::max(1, opt.check_every);
   bool active = gs && opt.active_set;  // also switched on for a stalled tail (tail_after)
+  // One thread sweeps every colour inline already; a device would run one team only.
+  const bool fuse = opt.fused && kHostExec && exec_t().concurrency() > 1;
   const double threshold = opt.active_fraction * opt.tol / dt;
   double omega = opt.omega, last_err = -1;
   CycleWatch cycle;
@@ -320,15 +326,20 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
         n_active = c.n;
       }
     }
-    if (gs && full && opt.fused && !active) {
+    if (gs && full && fuse && !active && fused_guard_.allowed()) {
       // Up to the next measured iteration in one launch.
       const int it1 = std::min(opt.max_iterations, (it + k - 1) / k * k);
       FusedIterations f{PackedSweep{packed.body, packed.data, packed.list, b.v, b.inv_mass, b.inv_inertia, b.reach,
                                     packed.stamp, omega, threshold, it, false, false},
                         colouring.colour_start, colouring.groups, it, it1, b.n, opt.alternate, opt.alternate_after,
                         true, v_prev};
+      Kokkos::Timer launch;
       f.run();
-      st.updates += double(c.n) * (it1 - it + 1);
+      Kokkos::fence();
+      const int iters = it1 - it + 1;
+      ++st.fused_launches;
+      st.fused_stalls += fused_guard_.stalled(launch.seconds(), double(c.n) * iters, double(iters) * (colouring.groups + 1));
+      st.updates += double(c.n) * iters;
       it = it1;
     } else {
       const bool measure = confirm || it % k == 0 || it == opt.max_iterations;

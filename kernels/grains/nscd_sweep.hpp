@@ -5,6 +5,8 @@
 // The active set (optional) marks bodies that a contact moved by more than a
 // threshold; a contact is swept only while one of its bodies moved in the previous
 // iteration. Within a colour a body has at most one contact, so marks never race.
+#include <algorithm>
+
 #include "kernels/common/scan.hpp"
 #include "kernels/grains/nscd_local.hpp"
 
@@ -184,6 +186,29 @@ struct FusedIterations {
     Kokkos::TeamPolicy<exec_t> probe(1, 1);
     const int ts = probe.team_size_max(*this, Kokkos::ParallelForTag());
     Kokkos::parallel_for("Nscd::fused_iterations", Kokkos::TeamPolicy<exec_t>(1, ts), *this);
+  }
+};
+
+// The fused launch spins at its barriers; when the cores are shared, a descheduled
+// thread holds the whole team for a time slice at every one (measured: a 56-grain column
+// 170x slower). A launch far slower than its work, more than kUpdate seconds an update
+// plus kBarrier a barrier (healthy: about 1e-8 and 2e-6 on the development machine), turns
+// the fusion off for `hold` solves, twice as many after each stall. The result is the
+// same either way, so the guard moves only the cost.
+struct FusedGuard {
+  static constexpr double kUpdate = 1e-7, kBarrier = 2e-5;
+  static constexpr long kFirstHold = 256, kMaxHold = 1L << 20;
+  long hold = 0, next_hold = kFirstHold;
+  bool allowed() const { return hold == 0; }
+  void next_solve() {
+    if (hold > 0) --hold;
+  }
+  // One launch's wall time and work; true when it stalled (and the fusion is held off).
+  bool stalled(double seconds, double updates, double barriers) {
+    if (seconds <= kUpdate * updates + kBarrier * barriers) return false;
+    hold = next_hold;
+    next_hold = std::min(2 * next_hold, kMaxHold);
+    return true;
   }
 };
 

@@ -103,6 +103,8 @@ void summarise_engine(Simulation& sim) {
   s.set("nscd.solve_seconds", tm.solve);
   s.set("nscd.sweep_seconds", tm.sweep);
   s.set("nscd.contact_updates", tm.contact_updates);
+  s.set("nscd.fused_launches", double(tm.fused_launches));
+  s.set("nscd.fused_stalls", double(tm.fused_stalls));
   s.set("run.stepping_seconds", sim.stepping_seconds);
   s.set("run.steps_this_invocation", double(sim.steps_run));
   auto e = energies(sim.engine);

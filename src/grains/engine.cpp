@@ -248,6 +248,8 @@ void Engine::substep(double dt, int level, StepStats& st) {
   timers.solve += clock.seconds();
   timers.sweep += st.nscd.sweep_seconds;
   timers.contact_updates += st.nscd.updates;
+  timers.fused_launches += st.nscd.fused_launches;
+  timers.fused_stalls += st.nscd.fused_stalls;
   st.total_iterations += st.nscd.iterations;
   st.cycles += st.nscd.cycled;
   st.plateaus += st.nscd.plateaued;

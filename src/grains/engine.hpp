@@ -41,7 +41,7 @@ struct EngineSettings {
   bool stagnation_exit = false;
   bool cycle_exit = true;         // a solve locked in a cycle stops at once
   int plateau_window = 200;       // a solve whose change has not halved in this many iterations stops
-  bool fused_sweep = false;       // full iterations between checks in one launch
+  bool fused_sweep = false;       // full iterations between checks in one launch (guarded, host threads)
   bool incremental_colours = true;   // persisting contacts keep their colours
   bool nesterov = false;          // momentum between convergence checks (nscd_momentum.hpp)
   int tail_after = 20;            // active set from this many iterations without halving (0: off)
@@ -131,6 +131,7 @@ class Engine {
     double sweep = 0;            // the NSCD iterations alone
     double contact_updates = 0;  // local solves done, over every sub-step
     int detections = 0;          // full detections (neighbour-list rebuilds or every sub-step)
+    long fused_launches = 0, fused_stalls = 0;  // nscd/fused_sweep: launches, and stalled ones
   } timers;  // if set, the next solved contact problem goes there (FCLIB)
 
   // Impulses of the last solve, by contact key (part of the checkpoint).

@@ -422,6 +422,9 @@ TEST(FusedSweep, EqualsThePerColourSweepBitForBit) {
       auto sa = a.step(2e-4), sb = b.step(2e-4);
       EXPECT_EQ(sa.total_iterations, sb.total_iterations);
     }
+    // Fused only when asked and on more than one thread (one thread sweeps inline).
+    EXPECT_EQ(a.timers.fused_launches, 0);
+    EXPECT_EQ(b.timers.fused_launches > 0, exec_t().concurrency() > 1);
     auto ha = test::read(a), hb = test::read(b);
     for (size_t k = 0; k < ha.vx.size(); ++k) {
       ASSERT_EQ(ha.vx[k], hb.vx[k]) << k;
@@ -430,6 +433,27 @@ TEST(FusedSweep, EqualsThePerColourSweepBitForBit) {
       ASSERT_EQ(ha.x[k], hb.x[k]) << k;
     }
   }
+}
+
+// The guard of the fused launch: a launch within its work's time keeps the fusion; one far
+// slower (a descheduled thread at the barriers) holds it off for 256 solves, then 512.
+TEST(FusedGuard, HoldsTheFusionOffAfterAStallLongerEachTime) {
+  FusedGuard g;
+  EXPECT_TRUE(g.allowed());
+  // 30,000 updates and 75 barriers in 1 ms: 33 ns an update, healthy.
+  EXPECT_FALSE(g.stalled(1e-3, 3e4, 75));
+  EXPECT_TRUE(g.allowed());
+  // The same launch in 300 ms: 4 ms a barrier, a time slice at each.
+  EXPECT_TRUE(g.stalled(0.3, 3e4, 75));
+  for (long i = 0; i < FusedGuard::kFirstHold; ++i) {
+    EXPECT_FALSE(g.allowed()) << i;
+    g.next_solve();
+  }
+  EXPECT_TRUE(g.allowed());
+  EXPECT_TRUE(g.stalled(0.3, 3e4, 75));
+  long held = 0;
+  for (; !g.allowed(); g.next_solve()) ++held;
+  EXPECT_EQ(held, 2 * FusedGuard::kFirstHold);
 }
 
 // Two disks 5 % of d into each other, at rest, no gravity: the contact solve leaves them
