@@ -192,8 +192,8 @@ struct FusedIterations {
 // The fused launch spins at its barriers; when the cores are shared, a descheduled
 // thread holds the whole team for a time slice at every one (measured: a 56-grain column
 // 170x slower). A launch far slower than its work, more than kUpdate seconds an update
-// plus kBarrier a barrier (healthy: about 1e-8 and 2e-6 on the development machine), turns
-// the fusion off for `hold` solves, twice as many after each stall. The result is the
+// plus kBarrier a barrier (a healthy launch of the small a = 2 deck takes 4-8 % of that),
+// turns the fusion off for `hold` solves, twice as many after each stall. The result is the
 // same either way, so the guard moves only the cost.
 struct FusedGuard {
   static constexpr double kUpdate = 1e-7, kBarrier = 2e-5;
