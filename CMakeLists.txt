@@ -13,6 +13,7 @@ find_package(Kokkos REQUIRED)
 find_package(MPI REQUIRED COMPONENTS C CXX)
 set(HDF5_PREFER_PARALLEL ON)
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(nlohmann_json 3 REQUIRED)  # summary.json read back (sweeps, studies)
 if(NOT HDF5_IS_PARALLEL)
   message(WARNING "talus: HDF5 found is not parallel (${HDF5_C_LIBRARIES})")
 endif()
@@ -42,7 +43,7 @@ target_include_directories(talus_deps INTERFACE ${CMAKE_SOURCE_DIR}/src ${CMAKE_
 target_include_directories(talus_deps SYSTEM INTERFACE ${Trilinos_INCLUDE_DIRS} ${Trilinos_TPL_INCLUDE_DIRS}
                            ${HDF5_C_INCLUDE_DIRS} ${GMSH_INCLUDE_DIR})
 target_link_libraries(talus_deps INTERFACE ${Trilinos_LIBRARIES} ${Trilinos_TPL_LIBRARIES} Kokkos::kokkos
-                      MPI::MPI_CXX ${HDF5_C_LIBRARIES} ${GMSH_LIBRARY})
+                      MPI::MPI_CXX ${HDF5_C_LIBRARIES} ${GMSH_LIBRARY} nlohmann_json::nlohmann_json)
 target_compile_definitions(talus_deps INTERFACE TALUS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 # An object library, not a static one: modules register their deck checks at static
 # initialisation, and a static archive would drop a unit nothing references (its checks with

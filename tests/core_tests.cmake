@@ -2,6 +2,7 @@
 
 # Every deck in inputs/ passes `talus check`.
 file(GLOB_RECURSE TALUS_INPUT_DECKS ${CMAKE_SOURCE_DIR}/inputs/*.yaml)
+list(FILTER TALUS_INPUT_DECKS EXCLUDE REGEX "/inputs/study/")  # study descriptions, not decks (tests/study)
 foreach(deck ${TALUS_INPUT_DECKS})
   file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR}/inputs ${deck})
   string(REGEX REPLACE "[/.]" "_" tname ${rel})

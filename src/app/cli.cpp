@@ -2,6 +2,7 @@
 // Exit codes: 0 done, 1 run failed (numerical blow-up, I/O), 2 bad input,
 // 3 interrupted by a signal with a checkpoint written (resume with `talus run`).
 #include "app/cli.hpp"
+#include "core/comm.hpp"
 #include "core/model.hpp"
 
 #include <mpi.h>
@@ -19,6 +20,7 @@
 
 #include "core/deck.hpp"
 #include "kernels/types.hpp"
+#include "app/campaign.hpp"
 #include "app/run.hpp"
 #include "talus_version.hpp"
 
@@ -35,6 +37,12 @@ const char* kUsage =
     "  plot DIR             make the figures of a finished run (PNG in DIR/figures)\n"
     "  sweep DECK --grid key/path=v1,v2,... [--grid ...] [--out DIR]\n"
     "                       run every combination and gather one table and plots\n"
+    "  study FILE [--scale reduced|paper] [--seeds N] [--select key=v1,v2 ...] [--out DIR]\n"
+    "                       run a study (inputs/study/paper.yaml): runs.csv, figures, claims.md\n"
+    "sweep and study: [--ranks-per-run K] under mpirun splits the ranks into groups of K,\n"
+    "  each running one job at a time, the most expensive first; --list prints one command a\n"
+    "  job (--job J) and runs nothing; --table gathers the table of what has run; runs done are\n"
+    "  skipped and checkpointed ones resumed\n"
     "options:\n"
     "  --kokkos-threads=N   threads (default: OMP_NUM_THREADS)\n"
     "  --help, --version\n";
@@ -47,15 +55,19 @@ int usage_error(const std::string& msg) {
 }  // namespace
 
 std::string version_text() {
-  int ranks = 1, init = 0;
+  int ranks = 1, world = 1, init = 0;
   MPI_Initialized(&init);
-  if (init) MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  if (init) {
+    ranks = run_size();
+    MPI_Comm_size(MPI_COMM_WORLD, &world);
+  }
   std::ostringstream os;
   os << "talus " << TALUS_VERSION << " (git " << TALUS_GIT_HASH << ")\n"
      << "Trilinos " << TALUS_TRILINOS_VERSION << ", Kokkos " << KOKKOS_VERSION / 10000 << "."
      << (KOKKOS_VERSION / 100) % 100 << "." << KOKKOS_VERSION % 100 << "\n"
      << "execution space: " << exec_t::name() << ", concurrency " << exec_t().concurrency() << "\n"
      << "MPI ranks: " << ranks;
+  if (world != ranks) os << " (a group of " << world << ")";
   return os.str();
 }
 
@@ -102,6 +114,9 @@ int cli_main(int argc, char** argv) {
         std::string cmd = args[0];
         RunOptions opt;
         std::vector<std::string> grids;
+        CampaignOptions co;
+        StudyOptions so;
+        co.argv.assign(argv, argv + argc);
         for (size_t i = 1; i < args.size(); ++i) {
           const std::string& a = args[i];
           auto value = [&](const std::string& flag) -> std::string {
@@ -113,6 +128,14 @@ int cli_main(int argc, char** argv) {
           else if (a.rfind("--set=", 0) == 0) opt.overrides.push_back(a.substr(6));
           else if (a == "--grid") grids.push_back(value(a));
           else if (a == "--restart") opt.restart = true;
+          else if (campaign_flag(a, args, i, co)) continue;
+          else if (a == "--scale") so.scale = value(a);
+          else if (a == "--seeds") {
+            const std::string v = value(a);
+            so.seeds = std::atoi(v.c_str());
+            if (so.seeds < 1 || v.find_first_not_of("0123456789") != std::string::npos)
+              throw DeckError("--seeds " + v + ": expected a whole number >= 1");
+          } else if (a == "--select") parse_select(value(a), so);
           else if (a == "--quiet") opt.quiet = true;
           else if (a.rfind("--", 0) == 0) throw DeckError("unknown option " + a);
           else if (opt.deck.empty()) opt.deck = a;
@@ -133,7 +156,10 @@ int cli_main(int argc, char** argv) {
           rc = run_plot(opt.deck);
         } else if (cmd == "sweep") {
           if (opt.deck.empty()) throw DeckError("sweep needs a deck file");
-          rc = run_sweep(opt, grids);
+          rc = run_sweep(opt, grids, co);
+        } else if (cmd == "study") {
+          if (opt.deck.empty()) throw DeckError("study needs a study file (inputs/study/paper.yaml)");
+          rc = run_study(opt, so, co);
         } else {
           rc = usage_error("unknown command '" + cmd + "'");
         }

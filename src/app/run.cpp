@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "app/cli.hpp"
+#include "core/comm.hpp"
+#include "kernels/types.hpp"
 #include "sim/diagnostics.hpp"
 #include "core/model.hpp"
 #include "sim/simulation.hpp"
@@ -107,6 +109,7 @@ void summarise_engine(Simulation& sim) {
   s.set("nscd.fused_stalls", double(tm.fused_stalls));
   s.set("run.stepping_seconds", sim.stepping_seconds);
   s.set("run.steps_this_invocation", double(sim.steps_run));
+  s.set("run.wall_seconds_total", sim.wall_total());
   auto e = energies(sim.engine);
   s.set("final.ep", e.ep);
   s.set("final.ek", e.ek());
@@ -136,8 +139,7 @@ void check_restart(const std::string& dir) {
 }  // namespace
 
 int run_deck(const Deck& deck, const RunOptions& opt) {
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  const int rank = run_rank();
   std::string dir = opt.out.empty() ? "out/" + deck.name : opt.out;
   if (opt.restart) check_restart(dir);
   Output out(dir, rank == 0, opt.quiet);
@@ -150,6 +152,7 @@ int run_deck(const Deck& deck, const RunOptions& opt) {
     if (rank == 0 && opt.quiet) std::cerr << "talus: warning: " << w << "\n";  // seen even when quiet
   }
   install_signal_handlers();
+  built() = Built{};  // model.* counts this run's builders, not the process's (a sweep runs many)
   auto t0 = std::chrono::steady_clock::now();
   int rc = 0;
   const std::string kind = deck.text("scene/kind");
@@ -175,6 +178,9 @@ int run_deck(const Deck& deck, const RunOptions& opt) {
   report_built(out);
   double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.summary().set("wall_seconds", wall);
+  if (!out.summary().has("run.wall_seconds_total")) out.summary().set("run.wall_seconds_total", wall);
+  out.summary().set("run.threads", double(exec_t().concurrency()));
+  out.summary().set("run.ranks", double(run_size()));
   if (!out.summary().has("status")) out.summary().set("status", "done");
   out.log("loop time " + std::to_string(wall) + " s");
   out.flush();

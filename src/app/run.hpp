@@ -18,7 +18,6 @@ struct RunOptions {
 
 int run_deck(const Deck& deck, const RunOptions& opt);
 int run_plot(const std::string& dir);
-int run_sweep(const RunOptions& opt, const std::vector<std::string>& grids);
 
 class Simulation;
 // Scene kinds (scene/kind).

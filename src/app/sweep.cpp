@@ -1,13 +1,12 @@
-// talus sweep: every combination of --grid key=v1,v2,... run in turn, one table of
-// the summaries (sweep.csv), then the sweep plots and power-law fits.
-#include <mpi.h>
-
+// talus sweep: every combination of --grid key=v1,v2,... as a campaign (campaign.hpp), one
+// table of the summaries (sweep.csv), then the sweep plots and power-law fits.
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <regex>
 #include <sstream>
 
-#include "app/run.hpp"
+#include "app/campaign.hpp"
+#include "io/atomic.hpp"
 
 namespace talus {
 
@@ -29,100 +28,86 @@ Axis parse_axis(const std::string& g) {
   return a;
 }
 
-// The numbers of a flat summary.json (arrays skipped).
-std::vector<std::pair<std::string, std::string>> summary_numbers(const std::string& path) {
-  std::ifstream f(path);
-  std::vector<std::pair<std::string, std::string>> out;
-  std::regex line("^\\s*\"([^\"]+)\":\\s*(-?[0-9][0-9eE+.\\-]*|null),?\\s*$");
-  for (std::string l; std::getline(f, l);) {
-    std::smatch m;
-    if (std::regex_match(l, m, line)) out.emplace_back(m[1], m[2]);
+// The short column names the sweep plots expect.
+std::string column_name(const std::string& key) {
+  static const std::pair<const char*, const char*> names[] = {
+      {"column/aspect_ratio", "aspect_ratio_target"}, {"collapse.runout", "runout"},
+      {"collapse.Hf_over_H0", "Hf_over_H0"},         {"collapse.t_r_over_tau", "t_r_over_tau"},
+      {"collapse.U_fr", "U_fr"},                     {"column.L0", "L0"},
+      {"column.H0", "H0"},                           {"column.aspect_ratio", "aspect_ratio"},
+      {"run/seed", "seed"},                          {"column/theta0", "theta0"}};
+  for (const auto& [k, v] : names)
+    if (key == k) return v;
+  return key;
+}
+
+// The table's columns: the numbers, and the texts that identify a result.
+bool tabled(const std::string& key, const std::string& v) {
+  if (key == "status" || key == "state_hash" || key == "fluid.state_hash") return true;
+  char* end = nullptr;
+  std::strtod(v.c_str(), &end);
+  return !v.empty() && *end == '\0';
+}
+
+// One row per run in grid order, whatever ran where: the axes, then the union of the
+// summaries' keys in order of first appearance (a run without one: nan).
+void write_sweep_table(const Campaign& c) {
+  std::vector<std::string> keys;
+  std::vector<std::vector<std::pair<std::string, std::string>>> sums;
+  for (const auto& r : c.runs) {
+    sums.push_back(read_summary(c.dir + "/" + r.name));
+    for (const auto& [k, v] : sums.back())
+      if (tabled(k, v))
+        if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
   }
-  return out;
+  std::ostringstream os;
+  os << "run";
+  for (const auto& [k, v] : c.runs.at(0).labels) os << "," << column_name(k);
+  for (const auto& k : keys) os << "," << column_name(k);
+  os << "\n";
+  for (size_t i = 0; i < c.runs.size(); ++i) {
+    os << c.runs[i].name;
+    for (const auto& [k, v] : c.runs[i].labels) os << "," << v;
+    for (const auto& k : keys) os << "," << summary_value(sums[i], k);
+    os << "\n";
+  }
+  write_atomic(c.dir + "/sweep.csv", os.str());
+  std::string script = std::string(TALUS_SOURCE_DIR) + "/tools/sweep_plot.py";
+  if (std::filesystem::exists(script)) {
+    std::string py = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    std::system((py + " '" + script + "' '" + c.dir + "/sweep.csv' '" + c.dir + "' > /dev/null").c_str());
+  }
 }
 
 }  // namespace
 
-int run_sweep(const RunOptions& opt, const std::vector<std::string>& grids) {
+int run_sweep(const RunOptions& opt, const std::vector<std::string>& grids, const CampaignOptions& co) {
   if (grids.empty()) throw DeckError("sweep needs at least one --grid key/path=v1,v2,...");
   std::vector<Axis> axes;
   for (const auto& g : grids) axes.push_back(parse_axis(g));
   Deck base = load_deck(opt.deck, opt.overrides);
-  std::string dir = opt.out.empty() ? "out/sweep_" + base.name : opt.out;
-  // Validate every combination before running any.
+  Campaign c{"sweep", opt.out.empty() ? "out/sweep_" + base.name : opt.out, {}};
+  // Every combination is validated (and costed) before any runs.
   size_t total = 1;
   for (const auto& a : axes) total *= a.values.size();
-  std::vector<std::vector<std::string>> combos;
   for (size_t i = 0; i < total; ++i) {
-    std::vector<std::string> sets = opt.overrides;
-    size_t r = i;
-    for (const auto& a : axes) {
-      sets.push_back(a.key + "=" + a.values[r % a.values.size()]);
-      r /= a.values.size();
-    }
-    load_deck(opt.deck, sets);
-    combos.push_back(sets);
-  }
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  int failures = 0;
-  for (size_t i = 0; i < combos.size(); ++i) {
-    RunOptions o = opt;
-    o.overrides = combos[i];
+    CampaignRun r;
     char name[32];
     std::snprintf(name, sizeof name, "run_%04zu", i);
-    o.out = dir + "/" + name;
-    Deck deck = load_deck(opt.deck, o.overrides);
-    int rc = run_deck(deck, o);
-    failures += rc != 0;
-    std::vector<std::string> row{name};
-    for (size_t a = 0; a < axes.size(); ++a) row.push_back(combos[i][opt.overrides.size() + a].substr(axes[a].key.size() + 1));
-    auto nums = summary_numbers(o.out + "/summary.json");
-    if (header.empty()) {
-      header.push_back("run");
-      for (const auto& a : axes) header.push_back(a.key);
-      for (const auto& [k, v] : nums) header.push_back(k);
+    r.name = name;
+    r.deck = opt.deck;
+    r.sets = opt.overrides;
+    size_t rest = i;
+    for (const auto& a : axes) {
+      const std::string& v = a.values[rest % a.values.size()];
+      r.sets.push_back(a.key + "=" + v);
+      r.labels.emplace_back(a.key, v);
+      rest /= a.values.size();
     }
-    for (size_t h = 1 + axes.size(); h < header.size(); ++h) {
-      std::string v = "nan";
-      for (const auto& [k, val] : nums)
-        if (k == header[h]) v = val == "null" ? "nan" : val;
-      row.push_back(v);
-    }
-    rows.push_back(row);
+    estimate(r);
+    c.runs.push_back(r);
   }
-  if (rank == 0) {
-    std::ostringstream os;
-    for (size_t h = 0; h < header.size(); ++h) {
-      std::string name = header[h];
-      // Short column names the sweep plots expect.
-      if (name == "column/aspect_ratio") name = "aspect_ratio_target";
-      if (name == "collapse.runout") name = "runout";
-      if (name == "collapse.Hf_over_H0") name = "Hf_over_H0";
-      if (name == "collapse.t_r_over_tau") name = "t_r_over_tau";
-      if (name == "collapse.U_fr") name = "U_fr";
-      if (name == "column.L0") name = "L0";
-      if (name == "column.H0") name = "H0";
-      if (name == "column.aspect_ratio") name = "aspect_ratio";
-      if (name == "run/seed") name = "seed";
-      if (name == "column/theta0") name = "theta0";
-      os << (h ? "," : "") << name;
-    }
-    os << "\n";
-    for (const auto& r : rows) {
-      for (size_t h = 0; h < r.size(); ++h) os << (h ? "," : "") << r[h];
-      os << "\n";
-    }
-    write_atomic(dir + "/sweep.csv", os.str());
-    std::string script = std::string(TALUS_SOURCE_DIR) + "/tools/sweep_plot.py";
-    if (std::filesystem::exists(script)) {
-      std::string py = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-      std::system((py + " '" + script + "' '" + dir + "/sweep.csv' '" + dir + "'").c_str());
-    }
-  }
-  return failures ? 1 : 0;
+  return run_campaign(c, opt, co, write_sweep_table);
 }
 
 }  // namespace talus

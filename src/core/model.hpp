@@ -13,7 +13,7 @@ namespace talus {
 struct Built {
   int grain_engines = 0, meshes = 0, fluid_solvers = 0, couplers = 0;
 };
-Built& built();  // this process's counts
+Built& built();  // the counts of the run in progress (run_deck resets them)
 
 // "built: ..." in the log and model.* in summary.json.
 void report_built(Output& out);

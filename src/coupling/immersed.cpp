@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/comm.hpp"
 #include "fluid/fluid_config.hpp"
 #include "fluid/linear_solver.hpp"
 
@@ -26,7 +27,7 @@ ImmersedFluid::ImmersedFluid(const Deck& deck, Output& out, double floor_end, do
   auto g = deck.array("physics/gravity");
   cfg.gravity[0] = g[0];
   cfg.gravity[1] = g[1];
-  solver_ = std::make_unique<fluid::FluidSolver>(cfg, MPI_COMM_WORLD);
+  solver_ = std::make_unique<fluid::FluidSolver>(cfg, run_comm());
   const double top = cfg.mesh.origin[1] + cfg.mesh.size[1], rho_f = cfg.density;
   solver_->set_state([&](double x, double y, double* vp) {
     vp[0] = vp[1] = 0.0;

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/comm.hpp"
 #include "core/model.hpp"
 #include "fluid/fluid_output.hpp"
 #include "kernels/fluid/p1.hpp"
@@ -300,7 +301,7 @@ void run_case(const FluidConfig& cfg, Output* out, MPI_Comm comm) {
 }
 
 void run_case(const Deck& deck, Output& out) {
-  run_case(config_from_deck(deck), &out, MPI_COMM_WORLD);
+  run_case(config_from_deck(deck), &out, run_comm());
 }
 
 }  // namespace talus::fluid

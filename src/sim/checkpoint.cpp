@@ -59,6 +59,7 @@ struct CheckpointIO {
     f.attr("snapshot_index", double(s.snapshot_index_));
     f.attr("next_snapshot", s.next_snapshot_);
     f.attr("next_checkpoint", s.next_checkpoint_);
+    f.attr("wall_total", s.wall_total());
     f.write("xdmf", s.xdmf_.data(), {s.xdmf_.size()});  // a dataset: it outgrows an attribute's 64 KiB
     s.for_each_total([&](const char* name, const char*, auto& v, bool) { f.attr(name, double(v)); });
     // The overlap's place and the energy balance (older checkpoints have none).
@@ -106,6 +107,7 @@ struct CheckpointIO {
     s.m0 = opt("m0", 0);
     s.ed_min = opt("ed_min", 0);
     s.ed_min_time = opt("ed_min_time", 0);
+    s.wall_before_ = opt("wall_total", 0);  // older checkpoints: this invocation's only
     auto marks = f.dims("stage_marks");
     s.stage_marks.assign(marks[0], 0.0);
     if (marks[0]) f.read("stage_marks", s.stage_marks.data());

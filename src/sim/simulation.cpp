@@ -12,6 +12,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/comm.hpp"
 #include "io/h5.hpp"
 #include "sim/diagnostics.hpp"
 
@@ -24,6 +25,8 @@ double wall_now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 }  // namespace
+
+double Simulation::wall_total() const { return wall_before_ + wall_now() - wall_start_; }
 
 void install_signal_handlers() {
   std::signal(SIGINT, on_signal);
@@ -341,7 +344,7 @@ Simulation::Result Simulation::advance(double t_end, const std::function<bool()>
     // Every rank stops at the same step: the coupled fluid step is collective.
     int stop = interrupted() || (max_wall > 0 && wall_now() - wall_start_ > max_wall) ||
                (max_steps > 0 && steps_run >= max_steps);
-    MPI_Allreduce(MPI_IN_PLACE, &stop, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, &stop, 1, MPI_INT, MPI_LOR, run_comm());
     if (stop) {
       checkpoint();
       out.log("interrupted at t = " + std::to_string(time) + " s; checkpoint written to " +

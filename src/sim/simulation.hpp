@@ -126,6 +126,8 @@ class Simulation {
   }
   double stepping_seconds = 0; // wall time inside advance() in this invocation
   long steps_run = 0;          // steps of this invocation
+  // Wall seconds of the whole run: earlier invocations (from the checkpoint) plus this one.
+  double wall_total() const;
   StepStats last;
 
  private:
@@ -145,6 +147,7 @@ class Simulation {
   double next_snapshot_ = 0;
   double next_checkpoint_ = 0;
   double wall_start_;
+  double wall_before_ = 0;  // wall_total() of the invocations before this one
   double wall_last_progress_;
   double time_last_progress_ = -1;  // simulated time at the last progress line (-1: none yet)
   std::string xdmf_;

@@ -4,6 +4,7 @@
 add_executable(deck_fuzz deck_fuzz.cpp)
 target_link_libraries(deck_fuzz PRIVATE talus_core)
 file(GLOB_RECURSE TALUS_FUZZ_SEEDS ${CMAKE_SOURCE_DIR}/inputs/*.yaml ${CMAKE_SOURCE_DIR}/tests/decks/good/*.yaml)
+list(FILTER TALUS_FUZZ_SEEDS EXCLUDE REGEX "/inputs/study/")  # study descriptions, not decks (tests/study)
 add_test(NAME deck_fuzz_short COMMAND deck_fuzz --iterations 10000 --seed 1 ${TALUS_FUZZ_SEEDS})
 set_tests_properties(deck_fuzz_short PROPERTIES LABELS unit TIMEOUT 600 ENVIRONMENT "${TALUS_TEST_ENV}")
 add_test(NAME deck_fuzz_long COMMAND deck_fuzz --iterations 200000 --seed 2 ${TALUS_FUZZ_SEEDS})

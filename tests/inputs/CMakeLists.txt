@@ -1,6 +1,7 @@
 # Every deck of inputs/ is run, shortened (run_input_deck.py says how and why), and its
 # summary checked (label decks). A new deck gets its test at the next configure.
 file(GLOB_RECURSE TALUS_RUN_DECKS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/inputs/*.yaml)
+list(FILTER TALUS_RUN_DECKS EXCLUDE REGEX "/inputs/study/")  # study descriptions, not decks (tests/study)
 foreach(deck ${TALUS_RUN_DECKS})
   file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR}/inputs ${deck})
   string(REGEX REPLACE "[/.]" "_" tname ${rel})

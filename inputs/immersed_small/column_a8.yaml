@@ -1,0 +1,43 @@
+# Immersed column at the reduced scale (L0 = 8 cm, about 12 grain lengths), H0/L0 = 8.
+# The sample is made dry (identical to the dry deck's with the same seed) and released
+# into water at rest; the tank spans the floor and 1.5 H0, graded as the paper-scale
+# decks: cells of 0.02 m near the column and its deposit, growing to 0.05 m beyond.
+talus:
+  run:
+    title: 'immersed column, reduced scale, H0/L0 = 8'
+    snapshot_every: 0.05
+  nscd:
+    dt: 2.0e-4
+  column:
+    width: 0.08
+    aspect_ratio: 8
+    # The immersed front creeps long after the dry one stops (the paper-scale decks: 30 s).
+    max_time: 30.0
+  fluid:
+    density: 1000.0
+    viscosity: 1.0e-3
+    # One fluid step per grain step, as the a = 2 and 4 decks.
+    dt: 2.0e-4
+    solver: belos
+    preconditioner: KLU2
+    nonlinear:
+      tol: 1.0e-6
+      max_iterations: 10
+    mesh:
+      type: rectangle
+      size: [2.16, 0.96]
+      h: 0.02
+      # Fine over L0 (1 + 2a) along the floor and up to 1.2 H0.
+      h_far: 0.05
+      fine_box: [0, 0, 1.36, 0.768]
+      grow_length: 0.08
+    bc:
+      bottom:
+        type: noslip
+      left:
+        type: noslip
+      right:
+        type: noslip
+      top:
+        type: pressure
+        pressure: 0.0
