@@ -5,6 +5,8 @@
   campaign.py TALUS MPIRUN OUT ranks   mpirun -n 2 study == the sequential study: every
                                        run's state hashes, runs.csv but wall times; both
                                        groups ran jobs; dry and immersed share a sample
+  campaign.py TALUS MPIRUN OUT groups  mpirun -n 4 --ranks-per-run 2 == mpirun -n 2 (one
+                                       group of 2): each group's fluid on its own ranks
   campaign.py TALUS MPIRUN OUT list    --list through xargs -P 2, then --table == the
                                        sequential study's runs.csv and hashes
   campaign.py TALUS MPIRUN OUT kill    kill -9 in the middle of a run (a run done, one
@@ -165,6 +167,34 @@ def test_kill(talus, mpirun, out):
     check_against(ref, k, "killed -9 and started again, against uninterrupted")
 
 
+def test_groups(talus, mpirun, out):
+    """4 ranks in 2 groups of 2: each immersed run's fluid is distributed over its own group
+    (over the world it would deadlock or mix two runs), so every run ends bit for bit as in
+    a world of 2 ranks, one group (the grains are replicated: the dry runs as on 1 rank)."""
+    ref = sequential(talus, out)
+    sel = ["--select", "group=random", "--ranks-per-run", "2", "--kokkos-threads=1"]
+    one, two = os.path.join(out, "groups1"), os.path.join(out, "groups2")
+    for d in (one, two):
+        shutil.rmtree(d, ignore_errors=True)
+    run(mpirun + ["2", talus, "study", STUDY, "--out", one] + sel)
+    log = run(mpirun + ["4", talus, "study", STUDY, "--out", two] + sel)
+    for grp in ("group 0:", "group 1:"):
+        if grp not in log:
+            sys.exit(f"FAIL: no job ran in {grp[:-1]} of 2:\n{log}")
+    with open(os.path.join(two, "runs.csv")) as f:
+        got = list(csv.DictReader(f))
+    if len(got) != 4 or any(r["ranks"] != "2" for r in got):
+        sys.exit(f"FAIL: expected the 4 random runs, each on its group's 2 ranks: {got}")
+    same(table(os.path.join(one, "runs.csv")), table(os.path.join(two, "runs.csv")),
+         "2 groups of 2 ranks against 1 group of 2: runs.csv but wall times")
+    h1, h2, h_seq = hashes(one), hashes(two), hashes(ref)
+    same(sorted(h1.items()), sorted(h2.items()), "2 groups of 2 ranks against 1 group of 2: state and fluid hashes")
+    for r in got:
+        if r["condition"] == "dry" and h2[r["run"]] != h_seq[r["run"]]:
+            sys.exit(f"FAIL: dry {r['run']} on 2 ranks: {h2[r['run']]} against {h_seq[r['run']]} on 1")
+    print("ok: both groups ran jobs; the dry runs as on 1 rank")
+
+
 def test_sweep(talus, mpirun, out):
     deck = os.path.join(HERE, "decks", "dry_a1.yaml")
     grid = ["--grid", "run/seed=5,6", "--grid", "column/aspect_ratio=0.5,1", "--kokkos-threads=1",
@@ -183,4 +213,4 @@ def test_sweep(talus, mpirun, out):
 if __name__ == "__main__":
     talus, mpirun, out, which = sys.argv[1], sys.argv[2].split("|"), sys.argv[3], sys.argv[4]
     os.makedirs(out, exist_ok=True)
-    {"seq": test_seq, "ranks": test_ranks, "list": test_list, "kill": test_kill, "sweep": test_sweep}[which](talus, mpirun, out)
+    {"seq": test_seq, "ranks": test_ranks, "groups": test_groups, "list": test_list, "kill": test_kill, "sweep": test_sweep}[which](talus, mpirun, out)
