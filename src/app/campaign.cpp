@@ -42,14 +42,14 @@ std::vector<int> job_order(const Campaign& c, const std::vector<std::vector<int>
   return order;
 }
 
-// One run not finished before: resumed from its checkpoint when it has one, else started
-// afresh. 0 done, 1 failed, 3 interrupted.
-int run_one(const Campaign& c, const CampaignRun& r, const RunOptions& base, bool quiet) {
+// One run not finished before: resumed from its checkpoint when it has one (and `resume`),
+// else started afresh. 0 done, 1 failed, 3 interrupted.
+int run_one(const Campaign& c, const CampaignRun& r, const RunOptions& base, bool quiet, bool resume) {
   RunOptions o = base;
   o.overrides = r.sets;
   o.out = c.dir + "/" + r.name;
   o.quiet = quiet;
-  o.restart = std::filesystem::exists(o.out + "/checkpoint.h5");
+  o.restart = resume && std::filesystem::exists(o.out + "/checkpoint.h5");
   try {
     return run_deck(load_deck(r.deck, r.sets), o);
   } catch (const std::exception& e) {  // one bad run does not stop the others
@@ -58,10 +58,25 @@ int run_one(const Campaign& c, const CampaignRun& r, const RunOptions& base, boo
   }
 }
 
+// A run folder made by another deck (the deck file or the overrides edited since): what it
+// holds is not this run's, so it is neither skipped nor resumed.
+bool deck_changed(const CampaignRun& r, const std::string& dir) {
+  std::ifstream f(dir + "/deck.yaml");
+  if (!f) return false;
+  std::stringstream held;
+  held << f.rdbuf();
+  return held.str() != deck_to_yaml(load_deck(r.deck, r.sets));
+}
+
 int run_job(const Campaign& c, const std::vector<int>& job, const RunOptions& base, bool quiet, int group) {
   int worst = 0;
   for (int r : job) {
-    const std::string before = summary_value(read_summary(c.dir + "/" + c.runs[r].name), "status", "");
+    const std::string dir = c.dir + "/" + c.runs[r].name;
+    const bool stale = deck_changed(c.runs[r], dir);
+    const std::string before = stale ? "" : summary_value(read_summary(dir), "status", "");
+    if (stale && run_rank() == 0)
+      std::cout << "[" << c.kind << "] group " << group << ": " << c.runs[r].name
+                << ": its deck changed since it ran (deck.yaml): started afresh" << std::endl;
     if (before == "done" || before == "blow-up") {  // finished by an earlier invocation
       if (run_rank() == 0)
         std::cout << "[" << c.kind << "] group " << group << ": " << c.runs[r].name << " skipped (" << before
@@ -72,7 +87,7 @@ int run_job(const Campaign& c, const std::vector<int>& job, const RunOptions& ba
     const auto t0 = std::chrono::steady_clock::now();
     if (run_rank() == 0 && quiet)
       std::cout << "[" << c.kind << "] group " << group << ": " << c.runs[r].name << " ..." << std::endl;
-    const int rc = run_one(c, c.runs[r], base, quiet);
+    const int rc = run_one(c, c.runs[r], base, quiet, !stale);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (run_rank() == 0)
       std::cout << "[" << c.kind << "] group " << group << ": " << c.runs[r].name << " "

@@ -13,6 +13,7 @@
                                        with a checkpoint), the same command again: done
                                        runs skipped, the checkpointed one resumed, the
                                        same hashes and table as uninterrupted
+  campaign.py TALUS MPIRUN OUT stale   an override edited: the runs start afresh, not resumed
   campaign.py TALUS MPIRUN OUT sweep   mpirun -n 2 sweep over 4 points == sequential
 """
 import csv
@@ -195,6 +196,33 @@ def test_groups(talus, mpirun, out):
     print("ok: both groups ran jobs; the dry runs as on 1 rank")
 
 
+def test_stale(talus, mpirun, out):
+    """A run folder made by another deck is neither skipped nor resumed: the study's runs
+    with an edited override start afresh, then are skipped as done."""
+    ref = sequential(talus, out)
+    st = os.path.join(out, "stale")
+    shutil.rmtree(st, ignore_errors=True)
+    shutil.copytree(ref, st)
+    cmd = [talus, "study", STUDY, "--out", st, "--kokkos-threads=1", "--select", "group=random",
+           "--set", "column/max_time=0.3"]
+    log = run(cmd)
+    if log.count("its deck changed since it ran") != 4:
+        sys.exit(f"FAIL: 4 runs had their deck changed, the log says:\n{log}")
+    with open(os.path.join(st, "runs.csv")) as f:
+        rows = list(csv.DictReader(f))
+    if len(rows) != 4 or any(float(r["t_f_tau"]) * 0 != 0 for r in rows):
+        sys.exit(f"FAIL: the rerun study's table: {rows}")
+    for r in rows:
+        with open(os.path.join(st, r["run"], "summary.json")) as f:
+            t_f = json.load(f)["collapse.t_f"]
+        if t_f > 0.3 + 1e-9:
+            sys.exit(f"FAIL: {r['run']} ran {t_f} s after the release, past the new column/max_time 0.3")
+    again = run(cmd)
+    if again.count("skipped (done before)") != 4:
+        sys.exit(f"FAIL: the same command again did not skip the 4 runs:\n{again}")
+    print("ok: runs of a changed deck start afresh, then are skipped")
+
+
 def test_sweep(talus, mpirun, out):
     deck = os.path.join(HERE, "decks", "dry_a1.yaml")
     grid = ["--grid", "run/seed=5,6", "--grid", "column/aspect_ratio=0.5,1", "--kokkos-threads=1",
@@ -213,4 +241,4 @@ def test_sweep(talus, mpirun, out):
 if __name__ == "__main__":
     talus, mpirun, out, which = sys.argv[1], sys.argv[2].split("|"), sys.argv[3], sys.argv[4]
     os.makedirs(out, exist_ok=True)
-    {"seq": test_seq, "ranks": test_ranks, "groups": test_groups, "list": test_list, "kill": test_kill, "sweep": test_sweep}[which](talus, mpirun, out)
+    {"seq": test_seq, "ranks": test_ranks, "groups": test_groups, "stale": test_stale, "list": test_list, "kill": test_kill, "sweep": test_sweep}[which](talus, mpirun, out)
