@@ -28,9 +28,9 @@ endfunction()
 
 # talus_deck_test(NAME DECK path [EXPECT_RC n] [REGEX r] LABELS ... [ARGS ...])
 function(talus_deck_test name)
-  cmake_parse_arguments(T "" "DECK;EXPECT_RC;REGEX" "LABELS;ARGS" ${ARGN})
+  cmake_parse_arguments(T "WHOLE_LINE" "DECK;EXPECT_RC;REGEX" "LABELS;ARGS" ${ARGN})
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DDECK=${T_DECK}
-           -DEXPECT_RC=${T_EXPECT_RC} -DREGEX=${T_REGEX} "-DARGS=${T_ARGS}"
+           -DEXPECT_RC=${T_EXPECT_RC} -DREGEX=${T_REGEX} -DWHOLE_LINE=${T_WHOLE_LINE} "-DARGS=${T_ARGS}"
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/${name}
            -P ${CMAKE_SOURCE_DIR}/tests/run_deck.cmake)
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "${TALUS_TEST_ENV}")

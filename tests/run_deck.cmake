@@ -6,7 +6,8 @@
 # ARGS is a ;-list of arguments (default: check @DECK@). In ARGS, ABSENT and
 # STDOUT_TO the placeholders @DECK@ and @OUT@ stand for DECK and OUT.
 # EXPECT_RC: the exit code wanted (default 0).
-# REGEX: must match the output (stdout and stderr together).
+# REGEX: must match the output (stdout and stderr together); with -DWHOLE_LINE=ON it must
+# match a whole line.
 # ABSENT: a path the run must not create (it is removed before the run).
 # STDOUT_TO: a file that receives stdout alone.
 cmake_minimum_required(VERSION 3.18)
@@ -68,8 +69,12 @@ elseif(NOT rc EQUAL EXPECT_RC)
   set(_fail "${_fail}exit code ${rc}, expected ${EXPECT_RC}\n")
 endif()
 if(DEFINED REGEX AND NOT "${REGEX}" STREQUAL "")
-  if(NOT "${out_text}${err_text}" MATCHES "${REGEX}")
-    set(_fail "${_fail}output does not match the regular expression: ${REGEX}\n")
+  set(_re "${REGEX}")
+  if(WHOLE_LINE)
+    set(_re "(^|\n)${REGEX}\n")
+  endif()
+  if(NOT "${out_text}${err_text}\n" MATCHES "${_re}")
+    set(_fail "${_fail}output does not match the regular expression: ${_re}\n")
   endif()
 endif()
 if(DEFINED ABSENT AND NOT "${ABSENT}" STREQUAL "" AND EXISTS "${ABSENT}")

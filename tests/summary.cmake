@@ -44,6 +44,18 @@ function(parse_range spec key lo hi)
   set(${hi} ${h} PARENT_SCOPE)
 endfunction()
 
+# expect_in_range(KEY V LO HI): V must be a number in [LO, HI]. A text is not a number, and
+# "v LESS lo OR v GREATER hi" would let it pass (both comparisons are false).
+function(expect_in_range key v lo hi)
+  if(NOT "${v}" MATCHES "^[-+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?$")
+    message(FATAL_ERROR "${key} = '${v}' is not a number")
+  endif()
+  if(NOT (v GREATER_EQUAL lo AND v LESS_EQUAL hi))
+    message(FATAL_ERROR "${key} = ${v} outside [${lo}, ${hi}]")
+  endif()
+  message(STATUS "${key} = ${v} in [${lo}, ${hi}]")
+endfunction()
+
 # expect_blow_up(WHAT OUT REGEX deck args...): the run stops with exit 1, a message naming the
 # time, the step and the stage then REGEX, and summary status "blow-up"; the message is left
 # in blow_up_message.

@@ -32,7 +32,8 @@ const char* kUsage =
     "commands:\n"
     "  run DECK [--out DIR] [--set key/path=value ...] [--restart]\n"
     "                       run a deck; outputs in DIR (default out/<deck name>)\n"
-    "  check DECK [--set ...]  validate a deck only (exit 2 and a message if bad)\n"
+    "  check DECK [--set ...] [--print]  validate a deck only (exit 2 and a message if bad);\n"
+    "                       --print writes the deck as it would run (defaults and --set in) on stdout\n"
     "  defaults             print the complete deck schema with defaults (YAML)\n"
     "  plot DIR             make the figures of a finished run (PNG in DIR/figures)\n"
     "  sweep DECK --grid key/path=v1,v2,... [--grid ...] [--out DIR]\n"
@@ -116,6 +117,7 @@ int cli_main(int argc, char** argv) {
         std::vector<std::string> grids;
         CampaignOptions co;
         StudyOptions so;
+        bool print = false;
         co.argv.assign(argv, argv + argc);
         for (size_t i = 1; i < args.size(); ++i) {
           const std::string& a = args[i];
@@ -137,6 +139,7 @@ int cli_main(int argc, char** argv) {
               throw DeckError("--seeds " + v + ": expected a whole number >= 1");
           } else if (a == "--select") parse_select(value(a), so);
           else if (a == "--quiet") opt.quiet = true;
+          else if (a == "--print" && cmd == "check") print = true;
           else if (a.rfind("--", 0) == 0) throw DeckError("unknown option " + a);
           else if (opt.deck.empty()) opt.deck = a;
           else throw DeckError("unexpected argument " + a);
@@ -147,7 +150,8 @@ int cli_main(int argc, char** argv) {
           if (cmd == "check") {
             if (rank == 0)
               for (const auto& w : unused_sections(deck)) std::cerr << "talus: warning: " << w << "\n";
-            if (rank == 0) std::cout << "deck " << opt.deck << ": ok\n";
+            if (rank == 0) (print ? std::cerr : std::cout) << "deck " << opt.deck << ": ok\n";
+            if (rank == 0 && print) std::cout << deck_to_yaml(deck);
           } else {
             rc = run_deck(deck, opt);
           }

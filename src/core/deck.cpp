@@ -578,6 +578,12 @@ Deck load_deck_text(const std::string& raw, const std::string& label,
       if (line.empty() || line[0] == ' ' || line[0] == '#' || line[0] == '\r' || line[0] == '\t') continue;
       if (line.rfind("%YAML", 0) == 0 || line.rfind("---", 0) == 0 || line.rfind("...", 0) == 0) continue;
       if (line.rfind("talus:", 0) == 0 && !seen_top) {
+        std::string rest = line.substr(6);
+        rest = rest.substr(0, rest.find('#'));
+        rest.erase(0, rest.find_first_not_of(" \t"));
+        rest.erase(rest.find_last_not_of(" \t\r") + 1);
+        if (!rest.empty() && rest[0] != '{')  // a flow mapping is a section too
+          throw DeckError("deck " + label + ": key 'talus': expected a section, got '" + rest + "'");
         seen_top = true;
         continue;
       }

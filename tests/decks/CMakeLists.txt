@@ -34,15 +34,15 @@ foreach(deck IN LISTS TALUS_BAD_DECKS)
   endif()
   string(REGEX REPLACE "^# expect: *" "" expect "${expect}")
   string(STRIP "${expect}" expect)
-  talus_deck_test(deck_bad_${name} DECK ${deck} EXPECT_RC 2
-                  REGEX "deck [^ ]*/bad/${name}[.]yaml: ${expect}" LABELS unit)
+  talus_deck_test(deck_bad_${name} DECK ${deck} EXPECT_RC 2 WHOLE_LINE
+                  REGEX "talus: deck [^ ]*/bad/${name}[.]yaml: ${expect}" LABELS unit)
 endforeach()
 
 # 1b. Bytes that cannot carry an expect line (raw/): `talus check` exits 2 and names the
 # file and the line.
 macro(deck_raw_test name regex)
-  talus_deck_test(deck_raw_${name} DECK ${TALUS_DECKS_DIR}/raw/${name}.yaml EXPECT_RC 2
-                  REGEX "deck [^ ]*/raw/${name}[.]yaml: ${regex}" LABELS unit)
+  talus_deck_test(deck_raw_${name} DECK ${TALUS_DECKS_DIR}/raw/${name}.yaml EXPECT_RC 2 WHOLE_LINE
+                  REGEX "talus: deck [^ ]*/raw/${name}[.]yaml: ${regex}" LABELS unit)
 endmacro()
 deck_raw_test(empty "no 'talus:' section .the file is empty.")
 deck_raw_test(blank "no 'talus:' section .the file is blank or comments only.")
@@ -206,9 +206,12 @@ deck_cli_test(deck_run_bad_belos_writes_nothing DECK ${TALUS_DECKS_DIR}/bad/belo
               ARGS run @DECK@ --out @OUT@/run)
 # --set reaches into the sublists passed to Belos and Ifpack2 (keys with spaces included), and
 # their validators judge what it sets.
-deck_cli_test(deck_set_belos_key DECK ${_fluid} EXPECT_RC 0
-              ARGS check @DECK@ --set fluid/solver=belos "--set" "fluid/belos/Convergence Tolerance=1e-3"
-                   "--set" "fluid/belos/Maximum Iterations=50")
+add_test(NAME deck_set_belos_key
+         COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DDECK=${_fluid}
+                 "-DSETS=fluid/solver=belos|fluid/belos/Convergence Tolerance=1e-3|fluid/belos/Maximum Iterations=50"
+                 "-DLINES=  fluid: |    solver: belos|      Convergence Tolerance: 0[.]0010*|      Maximum Iterations: 50"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/resolved.cmake)
+set_tests_properties(deck_set_belos_key PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV}")
 deck_cli_test(deck_set_belos_key_judged DECK ${_fluid} EXPECT_RC 2
               REGEX "key 'fluid/belos/Maximum Iteration': not a parameter of Belos GMRES"
               ARGS check @DECK@ --set fluid/solver=belos "--set" "fluid/belos/Maximum Iteration=50")

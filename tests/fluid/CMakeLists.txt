@@ -54,9 +54,11 @@ endforeach()
 # The limits themselves pass: a tank exactly as long as the floor and 1.2 H0 high, a graded
 # unit square.
 talus_deck_test(fluid_mesh_deck_tank_just_enough DECK ${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_immersed.yaml
-                EXPECT_RC 0 REGEX "ok" LABELS unit fluid ARGS check @DECK@ --set fluid/mesh/size=[0.18,0.036])
+                EXPECT_RC 0 WHOLE_LINE REGEX "deck [^ ]*/tiny_immersed[.]yaml: ok" LABELS unit fluid
+                ARGS check @DECK@ --set fluid/mesh/size=[0.18,0.036])
 string(REPLACE "&" ";--set;" _graded_args "${_graded}")
-talus_deck_test(fluid_mesh_deck_graded_ok DECK ${CMAKE_SOURCE_DIR}/inputs/fluid_rest.yaml EXPECT_RC 0 REGEX "ok"
+talus_deck_test(fluid_mesh_deck_graded_ok DECK ${CMAKE_SOURCE_DIR}/inputs/fluid_rest.yaml EXPECT_RC 0 WHOLE_LINE
+                REGEX "deck [^ ]*/fluid_rest[.]yaml: ok"
                 LABELS unit fluid ARGS check @DECK@ --set ${_graded_args})
 # Issue 13: KLU2 with kept pivots (klu_refactor), its refresh guard and its restart state.
 talus_gtest(test_direct_solver SOURCES test_direct_solver.cpp LABELS unit fluid)

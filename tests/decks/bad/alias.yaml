@@ -1,5 +1,5 @@
 # fault: a YAML alias for a value
-# expect: line 5: a YAML anchor, alias or tag
+# expect: line 5: a YAML anchor, alias or tag \('&', '\*', '!'\): write every value out
 talus:
   run:
     seed: *s

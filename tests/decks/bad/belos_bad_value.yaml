@@ -1,5 +1,5 @@
 # fault: a Belos value its validator refuses
-# expect: key 'fluid/belos/Orthogonalization': Belos GMRES rejects it: Invalid orthogonalization manager name
+# expect: key 'fluid/belos/Orthogonalization': Belos GMRES rejects it: Invalid orthogonalization manager name: Valid names are .*
 talus:
   scene:
     kind: fluid

@@ -1,5 +1,5 @@
 # fault: required key missing in a named item: scene/bodies/b/position
-# expect: key 'scene/bodies/b/position': is required
+# expect: key 'scene/bodies/b/position': is required \(centre of the first body \(m\)\)
 talus:
   scene:
     kind: bodies

@@ -1,5 +1,5 @@
 # fault: an inner preconditioner Ifpack2 does not have
-# expect: key 'fluid/ifpack2/schwarz: inner preconditioner name': Ifpack2 SCHWARZ rejects it: .*MAGIC
+# expect: key 'fluid/ifpack2/schwarz: inner preconditioner name': Ifpack2 SCHWARZ rejects it: .*MAGIC"\.
 talus:
   scene:
     kind: fluid

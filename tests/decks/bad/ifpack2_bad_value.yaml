@@ -1,5 +1,5 @@
 # fault: a relaxation type Ifpack2 does not have
-# expect: key 'fluid/ifpack2/relaxation: type': rejected by Ifpack2
+# expect: key 'fluid/ifpack2/relaxation: type': rejected by Ifpack2: Error, the value "Magic" is not recognized for the parameter "relaxation: type"
 talus:
   scene:
     kind: fluid

@@ -1,5 +1,5 @@
 # fault: a Krylov method Belos does not have
-# expect: key 'fluid/krylov': 'CONJUGATE' is not a Belos solver
+# expect: key 'fluid/krylov': 'CONJUGATE' is not a Belos solver \(Belos has: GMRES, BLOCK GMRES, .*, BICGSTAB\)
 talus:
   scene:
     kind: fluid

@@ -1,5 +1,5 @@
 # fault: .nan for a number
-# expect: key 'nscd/tol': expected a
+# expect: key 'nscd/tol': expected a number, got '\.nan'
 talus:
   nscd:
     tol: .nan

@@ -1,5 +1,5 @@
 # fault: a negative count of copies
-# expect: key 'scene/bodies/stack/count': value -2 is out of range
+# expect: key 'scene/bodies/stack/count': value -2 is out of range \[1, 1e\+07\]
 talus:
   scene:
     kind: bodies

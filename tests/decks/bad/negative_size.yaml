@@ -1,5 +1,5 @@
 # fault: a negative disk radius
-# expect: key 'scene/bodies/ball/radius': value -0.01 is out of range
+# expect: key 'scene/bodies/ball/radius': value -0.01 is out of range \[1e-09, 1000\]
 talus:
   scene:
     kind: bodies

@@ -1,5 +1,5 @@
 # fault: wrong type: a word where a list of numbers is expected
-# expect: key 'scene/bodies/b/velocity': expected a list of numbers
+# expect: key 'scene/bodies/b/velocity': expected a list of numbers \[a, b, \.\.\.\]
 talus:
   scene:
     kind: bodies

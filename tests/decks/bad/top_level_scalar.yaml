@@ -1,3 +1,3 @@
 # fault: talus: given a scalar instead of a section
-# expect: (not a valid YAML deck|key 'talus')
+# expect: key 'talus': expected a section, got '1'
 talus: 1
