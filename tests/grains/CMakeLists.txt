@@ -10,3 +10,10 @@ foreach(variant legacy overrelaxed active_set checked fast nesterov tail)
                          ENVIRONMENT "${TALUS_TEST_ENV};TALUS_NSCD_VARIANT=${variant}")
   endforeach()
 endforeach()
+
+# The FCLIB export from the command line (run/export_contact_step of the stack deck): W
+# against an assembly from the geometry alone, mu, and the floor carrying 10 m g.
+add_test(NAME fclib_export_cli
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fclib_cli.py $<TARGET_FILE:talus>
+                 ${CMAKE_SOURCE_DIR}/inputs/validation/stack.yaml ${CMAKE_CURRENT_BINARY_DIR}/out/fclib_export_cli)
+set_tests_properties(fclib_export_cli PROPERTIES LABELS "physics" ENVIRONMENT "${TALUS_TEST_ENV}")
