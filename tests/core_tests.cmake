@@ -144,6 +144,13 @@ talus_script_test(determinism_threads_layers_carry determinism.cmake DEFS DECK=$
 talus_script_test(brick_wall_barely_collapses brick_wall.cmake DEFS DECK=${TALUS_DECKS_OK}/wide_column.yaml
                   LABELS physics)
 
+# The dry collapse against Lube et al. 2005 (runout) and H_f/H_0 = 1 (short columns), two-
+# sided from the reduced study's seed spread (tests/regression/collapse_laws.py).
+add_test(NAME collapse_laws_reduced
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/regression/collapse_laws.py $<TARGET_FILE:talus>
+                 ${CMAKE_SOURCE_DIR}/inputs/study/paper.yaml ${CMAKE_CURRENT_BINARY_DIR}/out/collapse_laws_reduced)
+set_tests_properties(collapse_laws_reduced PROPERTIES LABELS "physics;regression" ENVIRONMENT "${TALUS_TEST_ENV}" TIMEOUT 1200)
+
 # Stored reference values of a small column (tests/regression/); regenerate with
 # TALUS_REGENERATE=1 ctest -R regression_tiny_column.
 add_test(NAME regression_tiny_column

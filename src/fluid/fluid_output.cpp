@@ -2,6 +2,7 @@
 #include "fluid/fluid_output.hpp"
 
 #include "io/atomic.hpp"
+#include "io/h5.hpp"
 #include "io/xdmf.hpp"
 
 #include <hdf5.h>
@@ -13,29 +14,15 @@
 
 namespace talus::fluid {
 
-static void write_h5(const std::string& tmp, const std::vector<H5Dataset>& sets) {
-  hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (f < 0) throw std::runtime_error("HDF5: cannot create " + tmp);
-  for (const auto& s : sets) {
-    hsize_t dims[2] = {static_cast<hsize_t>(s.rows), static_cast<hsize_t>(s.cols)};
-    hid_t space = H5Screate_simple(s.cols > 1 ? 2 : 1, dims, nullptr);
-    const bool is_int = !s.ints.empty();
-    hid_t type = is_int ? H5T_NATIVE_LLONG : H5T_NATIVE_DOUBLE;
-    hid_t d = H5Dcreate2(f, s.name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    herr_t rc = is_int ? H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, s.ints.data())
-                       : H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, s.real.data());
-    H5Dclose(d);
-    H5Sclose(space);
-    if (rc < 0) {
-      H5Fclose(f);
-      throw std::runtime_error("HDF5: cannot write " + s.name + " in " + tmp);
-    }
-  }
-  H5Fclose(f);
-}
-
 void write_h5_atomic(const std::string& path, const std::vector<H5Dataset>& sets) {
-  write_atomic_with(path, [&](const std::string& tmp) { write_h5(tmp, sets); });
+  h5::write_atomic(path, [&](h5::File& f) {
+    for (const auto& s : sets) {
+      std::vector<hsize_t> dims{hsize_t(s.rows)};
+      if (s.cols > 1) dims.push_back(hsize_t(s.cols));
+      if (!s.ints.empty()) f.write(s.name, s.ints.data(), dims);
+      else f.write(s.name, s.real.data(), dims);
+    }
+  });
 }
 
 namespace {

@@ -30,13 +30,19 @@ void write_atomic_with(const std::string& path, const std::function<void(const s
   }
 }
 
+namespace {
+// The reason of the last failed call (a stream keeps errno from the write that failed).
+std::string reason() { return errno ? std::strerror(errno) : "unknown error"; }
+}  // namespace
+
 void write_atomic(const std::string& path, const std::string& content) {
   write_atomic_with(path, [&](const std::string& tmp) {
+    errno = 0;
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error("cannot write " + tmp);
+    if (!f) throw std::runtime_error("cannot write " + tmp + ": " + reason());
     f << content;
     f.flush();
-    if (!f) throw std::runtime_error("write failed: " + tmp);
+    if (!f) throw std::runtime_error("write failed: " + tmp + ": " + reason());
   });
 }
 

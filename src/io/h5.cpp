@@ -5,20 +5,43 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
 
 namespace talus::h5 {
 
-File::File(const std::string& path, bool write) {
+File::File(const std::string& path, bool write) : path_(write ? path : "") {
   errno = 0;
-  id_ = write ? H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT)
-              : H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  // The system's reason (a full disk, no permission) is otherwise only in HDF5's error stack.
+  if (write) {
+    // Written in memory (the core driver without a backing store) and put on disk by
+    // commit() with checked writes: a full disk then fails one write() call, and HDF5
+    // never holds a file it could not flush (which made it crash at MPI_Finalize).
+    hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    H5Pset_fapl_core(fapl, 1 << 20, 0);
+    id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    H5Pclose(fapl);
+  } else {
+    id_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  }
+  // The system's reason (no permission, no file) is otherwise only in HDF5's error stack.
   const std::string why = errno ? std::string(" (") + std::strerror(errno) + ")" : "";
   if (id_ < 0) throw std::runtime_error("HDF5: cannot " + std::string(write ? "create " : "open ") + path + why);
 }
 File::~File() {
   if (id_ >= 0) H5Fclose(id_);
+}
+void File::commit() {
+  if (path_.empty()) throw std::logic_error("HDF5: commit() of a file opened for reading");
+  if (H5Fflush(id_, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("HDF5: cannot flush " + path_);
+  const ssize_t size = H5Fget_file_image(id_, nullptr, 0);
+  if (size < 0) throw std::runtime_error("HDF5: no file image of " + path_);
+  std::string image(size_t(size), '\0');
+  if (H5Fget_file_image(id_, image.data(), image.size()) != size) throw std::runtime_error("HDF5: no file image of " + path_);
+  errno = 0;
+  std::ofstream out(path_, std::ios::binary | std::ios::trunc);
+  if (out) out.write(image.data(), std::streamsize(image.size()));
+  if (out) out.flush();
+  if (!out) throw std::runtime_error("cannot write " + path_ + ": " + (errno ? std::strerror(errno) : "unknown error"));
 }
 void File::group(const std::string& name) {
   if (exists(name)) return;
@@ -32,13 +55,12 @@ namespace {
 void write_any(hid_t f, const std::string& name, hid_t type, const void* data, const std::vector<hsize_t>& dims) {
   hid_t space = H5Screate_simple(int(dims.size()), dims.data(), nullptr);
   hid_t set = H5Dcreate2(f, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (set < 0) throw std::runtime_error("HDF5: cannot create dataset " + name);
   bool empty = false;
   for (auto d : dims) empty |= d == 0;
-  if (!empty && H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
-    throw std::runtime_error("HDF5: cannot write " + name);
-  H5Dclose(set);
+  const bool ok = set >= 0 && (empty || H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0);
+  if (set >= 0) H5Dclose(set);
   H5Sclose(space);
+  if (!ok) throw std::runtime_error("HDF5: cannot write dataset " + name);
 }
 void read_any(hid_t f, const std::string& name, hid_t type, void* data) {
   hid_t set = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
@@ -102,6 +124,7 @@ void write_atomic(const std::string& path, const std::function<void(File&)>& bod
   write_atomic_with(path, [&](const std::string& tmp) {
     File f(tmp, true);
     body(f);
+    f.commit();
   });
 }
 

@@ -13,8 +13,11 @@ namespace talus::h5 {
 
 class File {
  public:
-  File(const std::string& path, bool write);  // write: create/truncate
+  // write: made in memory; commit() puts it at `path` (a File destroyed uncommitted
+  // leaves nothing there). Use write_atomic below unless the caller renames itself.
+  File(const std::string& path, bool write);
   ~File();
+  void commit();
   File(const File&) = delete;
   File& operator=(const File&) = delete;
   hid_t id() const { return id_; }
@@ -84,6 +87,7 @@ class File {
     }
   }
   hid_t id_ = -1;
+  std::string path_;  // where commit() writes (empty: opened for reading)
 };
 
 // Writes an HDF5 file whole or not at all (io/atomic.hpp): body fills it under a temporary name.

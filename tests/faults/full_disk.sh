@@ -1,20 +1,41 @@
 #!/bin/bash
-# A run into a full disk (a 64 KiB tmpfs, 40 KB taken): exit 1 naming the reason, and no file
-# under its final name half-written. Needs mount rights: skipped (77) without them.
-# full_disk.sh TALUS H5_READABLE DECK OUT
+# A run into a full disk: exit 1 naming the reason, and no file under its final name
+# half-written. Always through a write shim (LD_PRELOAD: writes under the run folder fail
+# with ENOSPC once BUDGET bytes went there; at three budgets, so the disk fills in the
+# sample, the snapshots and the checkpoint); also into a real 64 KiB tmpfs where mount is
+# allowed. Never skipped.
+# full_disk.sh TALUS H5_READABLE SHIM DECK OUT
 set -u
-talus=$1 checker=$2 deck=$3 out=$4
-rm -rf "$out" && mkdir -p "$out/disk"
-mount -t tmpfs -o size=64k tmpfs "$out/disk" 2>/dev/null || { echo "cannot mount a tmpfs here: skipped"; exit 77; }
-trap 'umount "$out/disk"' EXIT
-head -c 40000 /dev/zero > "$out/disk/fill"
-"$talus" run "$deck" --out "$out/disk/run" --quiet --set column/sample_dir="$out/disk/samples" \
-  --set run/snapshot_every=0.01 > "$out/log.txt" 2>&1
-rc=$?
-fail() { echo "FAIL: $*"; tail -3 "$out/log.txt"; exit 1; }
-[ $rc -eq 1 ] || fail "exit $rc, expected 1"
-grep -q "^talus: error: .*No space left on device" "$out/log.txt" || fail "no 'talus: error: ... No space left on device'"
-for f in $(find "$out/disk/run" -name '*.h5'); do "$checker" "$f" > /dev/null || fail "$f is half-written"; done
-s="$out/disk/run/summary.json"
-[ -e "$s" ] && ! /usr/bin/python3 -c "import json,sys; json.load(open(sys.argv[1]))" "$s" && fail "summary.json is half-written"
-echo "full disk: exit 1, '$(grep -o 'talus: error: .*' "$out/log.txt" | cut -c1-150)', no half-written result"
+talus=$1 checker=$2 shim=$3 deck=$4 out=$5
+rm -rf "$out" && mkdir -p "$out"
+fail() { echo "FAIL ($1): ${*:2}"; tail -3 "$log"; exit 1; }
+
+# check NAME DIR [ENV...]: run into DIR (with the environment ENV) and judge what it left.
+check() {
+  local name=$1 dir=$2
+  shift 2
+  log="$out/$name.log"
+  env "$@" "$talus" run "$deck" --out "$dir/run" --quiet --set column/sample_dir="$dir/samples" \
+    --set run/snapshot_every=0.01 --set run/checkpoint_every=0.02 > "$log" 2>&1
+  local rc=$?
+  [ $rc -eq 1 ] || fail "$name" "exit $rc, expected 1"
+  grep -q "^talus: error: .*No space left on device" "$log" || fail "$name" "no 'talus: error: ... No space left on device'"
+  [ "$(grep -c . "$log")" -le 2 ] || fail "$name" "more than the error was printed ($(grep -c . "$log") lines)"
+  for f in $(find "$dir" -name '*.h5'); do "$checker" "$f" > /dev/null || fail "$name" "$f is half-written"; done
+  local s="$dir/run/summary.json"
+  [ -e "$s" ] && ! /usr/bin/python3 -c "import json,sys; json.load(open(sys.argv[1]))" "$s" && fail "$name" "summary.json is half-written"
+  echo "$name: exit 1, '$(grep -o 'talus: error: .*' "$log" | cut -c1-150)', no half-written result"
+}
+
+for budget in 3000 300000 1500000; do
+  mkdir -p "$out/shim_$budget"
+  check "shim_$budget" "$out/shim_$budget" LD_PRELOAD="$shim" TALUS_SHIM_DIR="$out/shim_$budget" TALUS_SHIM_BUDGET=$budget
+done
+mkdir -p "$out/disk"
+if mount -t tmpfs -o size=64k tmpfs "$out/disk" 2>/dev/null; then
+  trap 'umount "$out/disk"' EXIT
+  head -c 40000 /dev/zero > "$out/disk/fill"
+  check tmpfs "$out/disk"
+else
+  echo "tmpfs: no mount rights here, the shim runs stand"
+fi

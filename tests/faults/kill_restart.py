@@ -111,6 +111,11 @@ def main():
     ap.add_argument("--start-step", type=int, default=0,
                     help="each chain first runs this many steps (stopped with a checkpoint), so the kills land after")
     ap.add_argument("--bitwise", action="store_true", help="also require the uninterrupted state, bit for bit")
+    ap.add_argument("--min-mid-write", type=int, default=1,
+                    help="fail unless at least this many kills left a temporary file (landed inside a write)")
+    ap.add_argument("--default-checkpoints", action="store_true",
+                    help="keep the deck's checkpoint interval (0: at the end only), so a kill loses the run so far "
+                         "and it starts again; kills are timed from the first snapshot")
     a = ap.parse_args()
     seed = int(os.environ.get("TALUS_FAULT_SEED", a.seed))
     print("seed %d (rerun with TALUS_FAULT_SEED=%d)" % (seed, seed), flush=True)
@@ -118,7 +123,8 @@ def main():
     shutil.rmtree(a.out, ignore_errors=True)
     os.makedirs(a.out)
     base = [a.talus, "run", a.deck, "--kokkos-threads=1"]
-    for s in SETS + ["column/sample_dir=" + a.out + "/samples"]:
+    sets = [s for s in SETS if not (a.default_checkpoints and s.startswith("run/checkpoint_every"))]
+    for s in sets + ["column/sample_dir=" + a.out + "/samples"]:
         base += ["--set", s]
 
     ref = a.out + "/reference"
@@ -140,12 +146,14 @@ def main():
         while True:
             ckpt = run + "/checkpoint.h5"
             restart = os.path.exists(ckpt)
-            before = os.stat(ckpt).st_mtime_ns if restart else None
+            # the kill is timed from the next write of the checkpoint (or of the first snapshot)
+            marker = run + "/snapshots/grains_000001.h5" if a.default_checkpoints else ckpt
+            before = os.stat(marker).st_mtime_ns if os.path.exists(marker) else None
             log = "%s/stdout_%02d.txt" % (a.out, kills)
             p = subprocess.Popen(base + ["--out", run] + (["--restart"] if restart else []),
                                  stdout=open(log, "w"), stderr=subprocess.STDOUT)
             if kills < a.kills:
-                while p.poll() is None and (not os.path.exists(ckpt) or os.stat(ckpt).st_mtime_ns == before):
+                while p.poll() is None and (not os.path.exists(marker) or os.stat(marker).st_mtime_ns == before):
                     time.sleep(0.005)
                 time.sleep(rng.uniform(0.0, span))
                 p.send_signal(signal.SIGKILL)
@@ -179,6 +187,9 @@ def main():
               % (chains, done["state_hash"], "equal to" if same else "NOT bit for bit", want["state_hash"]), flush=True)
     print("%d kills (%d inside a write) over %d runs, every one resumed and ended: nothing lost"
           % (kills, mid_write, chains))
+    if mid_write < a.min_mid_write:
+        fail("only %d of %d kills landed inside a write (wanted >= %d): the test did not try what it names"
+             % (mid_write, kills, a.min_mid_write))
 
 if __name__ == "__main__":
     main()

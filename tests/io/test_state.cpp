@@ -93,6 +93,7 @@ TEST(StateDescription, SaveLoadIsBitForBit) {
   {
     h5::File f(p.string(), true);
     h5::write_state(f, e.bodies, e.disks, e.segments);
+    f.commit();
   }
   Bodies b;
   Disks d;

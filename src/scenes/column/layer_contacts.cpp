@@ -98,8 +98,7 @@ void settle_layer_contacts(ColumnRun& run, std::vector<LayerContact>& live, size
     disks.insert(disks.end(), {l.disk_a, l.disk_b});
     f.insert(f.end(), {l.fn, l.ft, l.y, l.load});
   }
-  write_atomic_with(layer_contacts_path(run), [&](const std::string& tmp) {
-    h5::File h(tmp, true);
+  h5::write_atomic(layer_contacts_path(run), [&](h5::File& h) {
     h.write("grains", ab.data(), {s.size(), 2});
     h.write("disks", disks.data(), {s.size(), 2});
     h.write("fn_ft_y_load", f.data(), {s.size(), 4});

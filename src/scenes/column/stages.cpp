@@ -89,8 +89,7 @@ void save_parked(const ColumnRun& run) {
     y.push_back(b.y);
     a.push_back(b.angle);
   }
-  write_atomic_with(parked_path(run), [&](const std::string& tmp) {
-    h5::File f(tmp, true);
+  h5::write_atomic(parked_path(run), [&](h5::File& f) {
     for (auto [name, v] : {std::pair<const char*, std::vector<double>*>{"x", &x}, {"y", &y}, {"angle", &a}})
       f.write(name, v->data(), {v->size()});
   });
