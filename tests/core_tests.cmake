@@ -151,14 +151,17 @@ add_test(NAME collapse_laws_reduced
                  ${CMAKE_SOURCE_DIR}/inputs/study/paper.yaml ${CMAKE_CURRENT_BINARY_DIR}/out/collapse_laws_reduced)
 set_tests_properties(collapse_laws_reduced PROPERTIES LABELS "physics;regression" ENVIRONMENT "${TALUS_TEST_ENV}" TIMEOUT 1200)
 
-# Stored reference values of a small column (tests/regression/); regenerate with
-# TALUS_REGENERATE=1 ctest -R regression_tiny_column.
-add_test(NAME regression_tiny_column
-         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/regression.py --talus $<TARGET_FILE:talus>
-                 --deck ${TALUS_DECKS_OK}/tiny_column.yaml
-                 --reference ${CMAKE_SOURCE_DIR}/tests/regression/tiny_column.json
-                 --out ${CMAKE_CURRENT_BINARY_DIR}/out/regression_tiny)
-set_tests_properties(regression_tiny_column PROPERTIES LABELS "regression" ENVIRONMENT "${TALUS_TEST_ENV}")
+# Regression against seed-spread references (tests/regression/*.json: mean +- 3 sd over seeds
+# 1-8, made only by tests/regression/make_reference.py, reviewed in the diff). The tiny column
+# jams on 3 of 8 seeds, so its runout band is wide: the 400-grain column carries the runout.
+foreach(col tiny wide)
+  add_test(NAME regression_${col}_column
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/regression.py --talus $<TARGET_FILE:talus>
+                   --deck ${TALUS_DECKS_OK}/${col}_column.yaml
+                   --reference ${CMAKE_SOURCE_DIR}/tests/regression/${col}_column.json
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/out/regression_${col})
+  set_tests_properties(regression_${col}_column PROPERTIES LABELS "regression;physics" ENVIRONMENT "${TALUS_TEST_ENV}")
+endforeach()
 
 # The deck reference in docs/ is the schema's own output.
 talus_script_test(decks_doc_up_to_date decks_doc.cmake DEFS DOC=${CMAKE_SOURCE_DIR}/docs/decks.md LABELS unit)
