@@ -69,6 +69,17 @@ def check_folder(checker, run):
     return step, temps
 
 
+def temporaries(run):
+    """The temporary files (a write in progress) in the run folder and its snapshots."""
+    out = []
+    for d in (run, run + "/snapshots"):
+        try:
+            out += [n for n in os.listdir(d) if ".tmp." in n]
+        except FileNotFoundError:
+            pass
+    return out
+
+
 def lost_rows(run, ref):
     """series.csv rows in time order (a stage end repeats its time), about as many as uninterrupted."""
     t = [float(r.split(",")[0]) for r in open(run + "/series.csv").read().split("\n")[1:] if r]
@@ -155,7 +166,13 @@ def main():
             if kills < a.kills:
                 while p.poll() is None and (not os.path.exists(marker) or os.stat(marker).st_mtime_ns == before):
                     time.sleep(0.005)
-                time.sleep(rng.uniform(0.0, span))
+                if a.kills - kills <= 4 and mid_write < a.min_mid_write:
+                    # the last kills, while none has landed inside a write: aimed, the moment a
+                    # temporary file shows (writes are short, random delays may all miss them)
+                    while p.poll() is None and not temporaries(run):
+                        pass
+                else:
+                    time.sleep(rng.uniform(0.0, span))
                 p.send_signal(signal.SIGKILL)
             rc = p.wait()
             if restart and rc in (0, -signal.SIGKILL) and "resumed from" not in open(log).read():
