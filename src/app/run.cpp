@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <system_error>
 #include <vector>
@@ -120,8 +121,27 @@ void summarise_engine(Simulation& sim) {
 }
 
 // --restart resumes a checkpoint: a missing or unreadable one is bad input, answered
-// before anything is written (HDF5's own error stack is silenced for the probe).
-void check_restart(const std::string& dir) {
+// before anything is written (HDF5's own error stack is silenced for the probe), and so is
+// a deck that changed since the checkpointed run, but for the keys that only say how long
+// it runs and what it writes (run/*, column/max_time, column/sample_dir).
+void check_restart(const std::string& dir, const Deck& deck) {
+  const std::string held = dir + "/deck.yaml";
+  if (std::filesystem::is_regular_file(held)) {
+    std::ifstream in(held);
+    std::stringstream text;
+    text << in.rdbuf();
+    const auto changes = deck_changes(text.str(), deck, [](const std::string& k) {
+      return k.rfind("run/", 0) == 0 || k == "column/max_time" || k == "column/sample_dir";
+    });
+    if (!changes.empty()) {
+      std::string list;
+      for (size_t i = 0; i < changes.size() && i < 5; ++i) list += (i ? "; " : "") + changes[i];
+      if (changes.size() > 5) list += "; and " + std::to_string(changes.size() - 5) + " more";
+      throw DeckError("deck " + deck.file + ": --restart with a deck that changed since " + held + ": " + list +
+                      " (only run/*, column/max_time and column/sample_dir may change; run without --restart to "
+                      "start afresh)");
+    }
+  }
   const std::string p = dir + "/checkpoint.h5";
   if (!std::filesystem::is_regular_file(p))
     throw DeckError("--restart: no checkpoint " + p + " (run without --restart to start afresh)");
@@ -141,7 +161,7 @@ void check_restart(const std::string& dir) {
 int run_deck(const Deck& deck, const RunOptions& opt) {
   const int rank = run_rank();
   std::string dir = opt.out.empty() ? "out/" + deck.name : opt.out;
-  if (opt.restart) check_restart(dir);
+  if (opt.restart) check_restart(dir, deck);
   Output out(dir, rank == 0, opt.quiet);
   out.write("deck.yaml", deck_to_yaml(deck));
   std::istringstream banner(version_text());

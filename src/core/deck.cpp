@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <iomanip>
@@ -19,6 +21,13 @@
 #include <sstream>
 
 namespace talus {
+
+namespace {
+// A deck is a few kB; these bound what the reader and Teuchos' YAML parser (slow on long
+// lines: a 5 MB line took more than 20 s) are given.
+constexpr std::uintmax_t kMaxDeckBytes = std::uintmax_t(4) << 20;
+constexpr size_t kMaxDeckLine = 10000;
+}  // namespace
 namespace {
 
 std::vector<std::string> split(const std::string& path) {
@@ -464,8 +473,21 @@ bool register_deck_check(const std::string& kind, DeckCheck check) {
 }
 
 Deck load_deck(const std::string& file, const std::vector<std::string>& overrides) {
-  std::ifstream in(file);
-  if (!in || std::filesystem::is_directory(file)) throw DeckError("deck " + file + ": cannot open the file");
+  namespace fs = std::filesystem;
+  auto bad = [&](const std::string& why) { throw DeckError("deck " + file + ": " + why); };
+  std::error_code ec;
+  const fs::file_status st = fs::status(file, ec);
+  if (!fs::exists(st)) bad("cannot open the file (no such file)");
+  if (fs::is_directory(st)) bad("cannot open the file (a directory, not a deck)");
+  // A FIFO or a device (/dev/zero) would be read without end: a deck is a regular file.
+  if (!fs::is_regular_file(st)) bad("not a regular file (a FIFO, device or socket): a deck is read from a file");
+  const auto bytes = fs::file_size(file, ec);
+  if (!ec && bytes > kMaxDeckBytes)
+    bad(std::to_string(bytes) + " bytes, more than a deck can be (the limit is " + std::to_string(kMaxDeckBytes >> 20) +
+        " MiB)");
+  errno = 0;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) bad(std::string("cannot open the file (") + (errno ? std::strerror(errno) : "unreadable") + ")");
   std::stringstream ss;
   ss << in.rdbuf();
   return load_deck_text(ss.str(), file, overrides);
@@ -481,12 +503,17 @@ std::string screen_text(std::string text, const std::string& label) {
     throw DeckError("deck " + label + ": line " + std::to_string(line) + ": " + what);
   };
   if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+  if (text.rfind("\xFF\xFE", 0) == 0 || text.rfind("\xFE\xFF", 0) == 0)
+    fail(1, "UTF-16 text (a byte-order mark): save the deck as ASCII (or UTF-8) text");
   // Bytes: text only, and ASCII (Teuchos refuses any other byte, even in comments).
   std::string out;
   out.reserve(text.size());
   for (size_t i = 0, line = 1, column = 1; i < text.size(); ++i, ++column) {
     const unsigned char ch = (unsigned char)text[i];
     if (ch == '\r' && i + 1 < text.size() && text[i + 1] == '\n') continue;
+    if (ch == '\r') fail(int(line), "a lone carriage return (old Mac line ends): end lines with LF or CRLF");
+    if (column > kMaxDeckLine)
+      fail(int(line), "longer than " + std::to_string(kMaxDeckLine) + " characters: no deck value needs that");
     out += char(ch);
     if (ch == '\n') {
       ++line;

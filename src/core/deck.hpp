@@ -4,6 +4,7 @@
 #include <Teuchos_ParameterList.hpp>
 #include <limits>
 #include <stdexcept>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,11 @@ bool register_deck_check(const std::string& kind, DeckCheck check);
 Deck load_deck(const std::string& file, const std::vector<std::string>& overrides = {});
 Deck load_deck_text(const std::string& yaml, const std::string& label,
                     const std::vector<std::string>& overrides = {});
+
+// The keys whose values differ between a resolved deck held as YAML (a run folder's
+// deck.yaml) and `now`, as "key 'a/b' was X, now Y", leaving out those `allowed` to change.
+std::vector<std::string> deck_changes(const std::string& held_yaml, const Deck& now,
+                                      const std::function<bool(const std::string&)>& allowed);
 
 // The resolved deck as YAML (defaults filled).
 std::string deck_to_yaml(const Deck& d);

@@ -50,6 +50,15 @@ deck_raw_test(nul_byte "line 4: column 12: a NUL byte: binary data, not a text d
 deck_raw_test(binary "line 1: column 1: control character 0x7f: binary data, not a text deck")
 deck_raw_test(invalid_utf8 "line 4: column 15: invalid UTF-8 .byte 0xe9.: a deck is ASCII text")
 deck_raw_test(non_ascii "line 4: column 15: a non-ASCII character: a deck is ASCII text")
+deck_raw_test(lone_cr "line 1: a lone carriage return [(]old Mac line ends[)]: end lines with LF or CRLF")
+deck_raw_test(utf16 "line 1: UTF-16 text [(]a byte-order mark[)]: save the deck as ASCII [(]or UTF-8[)] text")
+# Files that are not decks: a FIFO, /dev/zero, a directory, an unreadable file, 5 MB, a 1 MB
+# line. Exit 2 and the reason, within a time bound (a FIFO or /dev/zero once hung). And
+# paths with spaces run.
+add_test(NAME deck_special_files
+         COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/special_files.sh $<TARGET_FILE:talus> ${CMAKE_CURRENT_BINARY_DIR}/out/special_files
+                 ${TALUS_DECKS_DIR}/good/tiny_run.yaml)
+set_tests_properties(deck_special_files PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV}" TIMEOUT 120)
 
 # 2. Good decks pass (bom_crlf: minimal.yaml with a byte-order mark and CRLF line ends).
 foreach(name minimal bodies tiny_run bom_crlf)
@@ -221,3 +230,22 @@ deck_cli_test(deck_set_belos_key_typed DECK ${_fluid} EXPECT_RC 2
 # An output folder under /proc cannot be made: exit 1 with the reason.
 deck_cli_test(deck_run_out_under_proc DECK ${TALUS_DECKS_DIR}/good/tiny_run.yaml EXPECT_RC 1
               REGEX "talus: error: .*cannot create directories.*/proc/talus_no_such_run" ARGS run @DECK@ --out /proc/talus_no_such_run)
+
+# --restart with a changed deck: refused, naming the keys, the folder untouched (run/* may change).
+add_test(NAME deck_restart_changed_deck
+         COMMAND ${CMAKE_COMMAND} -DTALUS=$<TARGET_FILE:talus> -DDECK=${CMAKE_SOURCE_DIR}/inputs/validation/free_fall.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/restart_changed -P ${CMAKE_CURRENT_SOURCE_DIR}/restart_changed.cmake)
+set_tests_properties(deck_restart_changed_deck PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV}")
+
+# Columns that cannot be: narrower than a grain, a floor shorter than one, more grains than a
+# run holds (answered before allocating).
+set(_col ${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_column.yaml)
+talus_deck_test(deck_column_narrower_than_grain DECK ${_col} EXPECT_RC 2 WHOLE_LINE LABELS unit
+                REGEX "talus: deck [^ ]*tiny_column[.]yaml: key 'column/width': 0[.]005 m is narrower than a grain [(]up to 0[.]00903 m long[)]: no column can stand in it"
+                ARGS check @DECK@ --set column/width=0.005)
+talus_deck_test(deck_column_floor_shorter_than_grain DECK ${_col} EXPECT_RC 2 WHOLE_LINE LABELS unit
+                REGEX "talus: deck [^ ]*tiny_column[.]yaml: key 'column/floor_length': 0[.]001 m is shorter than a grain [(]0[.]00903 m[)]"
+                ARGS check @DECK@ --set column/floor_length=0.001)
+talus_deck_test(deck_column_too_many_grains DECK ${_col} EXPECT_RC 2 WHOLE_LINE LABELS unit
+                REGEX "talus: deck [^ ]*tiny_column[.]yaml: key 'column/aspect_ratio': about 8[.]07e[+]09 grains [(]column/width 50 m, H0/L0 50[)]: more than the 2e[+]07 a run can hold"
+                ARGS run @DECK@ --out @OUT@/run --set column/width=50 --set column/aspect_ratio=50)

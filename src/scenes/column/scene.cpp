@@ -3,8 +3,11 @@
 // -> settle (free) -> release the gate -> collapse until rest. Samples are saved and
 // reused, so dry and immersed runs start from identical columns.
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <string>
 
 #include "app/run.hpp"
 #include "core/model.hpp"
@@ -39,6 +42,35 @@ void check_immersed_column(const Deck& deck) {
   if (o[1] + s[1] < top * (1 - 1e-9))
     bad("fluid/mesh/size", "the tank is too low: its top must be at least 1.2 H0 = " + std::to_string(top) + " m");
 }
+// A column a grain could not stand in, a floor shorter than a grain, or more grains than a
+// run can hold: answered before anything is allocated. The count estimate: L0 H0 (1 - 0.25)
+// over a grain's area (3.2 disks of pi d^2 / 4 on average).
+void check_column_size(const Deck& deck) {
+  auto bad = [&](const std::string& key, const std::string& why) {
+    throw DeckError("deck " + deck.file + ": key '" + key + "': " + why);
+  };
+  auto g = [](double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.4g", x);
+    return std::string(b);
+  };
+  const double L0 = deck.num("column/width"), a = deck.num("column/aspect_ratio");
+  const double d = deck.num("column/disk_diameter"), p = deck.num("column/polydispersity");
+  const double longest = (deck.num("column/four_disk_fraction") > 0 ? 4 : 3) * d * (1 + p);
+  if (L0 < longest)
+    bad("column/width", g(L0) + " m is narrower than a grain (up to " + g(longest) +
+                            " m long): no column can stand in it");
+  const double fl = deck.num("column/floor_length");
+  if (fl > 0 && fl < longest)
+    bad("column/floor_length", g(fl) + " m is shorter than a grain (" + g(longest) + " m)");
+  const double grains = L0 * a * L0 * 0.75 / (3.2 * M_PI * d * d / 4);
+  constexpr double kMaxGrains = 2e7;  // the paper's largest column has 89,000
+  if (grains > kMaxGrains)
+    bad("column/aspect_ratio", "about " + g(grains) + " grains (column/width " + g(L0) +
+                                   " m, H0/L0 " + g(a) + "): more than the " +
+                                   g(kMaxGrains) + " a run can hold");
+}
+[[maybe_unused]] const bool sized = register_deck_check("column", check_column_size);
 [[maybe_unused]] const bool registered = register_deck_check("column", check_immersed_column);
 [[maybe_unused]] const bool unread = register_unread_sections("column", {"scene/bodies", "scene/walls"});
 

@@ -1,0 +1,51 @@
+// What differs between two resolved decks, key by key (deck.hpp: deck_changes).
+#include <Teuchos_YamlParameterListHelpers.hpp>
+
+#include <map>
+#include <sstream>
+
+#include "core/deck.hpp"
+
+namespace talus {
+
+namespace {
+// Every leaf of the list as "a/b/c" -> its value as text.
+void flatten(const Teuchos::ParameterList& pl, const std::string& prefix, std::map<std::string, std::string>& out) {
+  for (auto it = pl.begin(); it != pl.end(); ++it) {
+    const std::string key = prefix + pl.name(it);
+    const Teuchos::ParameterEntry& e = pl.entry(it);
+    if (e.isList()) {
+      flatten(Teuchos::getValue<Teuchos::ParameterList>(e), key + "/", out);
+    } else {
+      std::ostringstream os;
+      e.leftshift(os, false);
+      out[key] = os.str();
+    }
+  }
+}
+std::map<std::string, std::string> leaves(const std::string& yaml) {
+  std::map<std::string, std::string> out;
+  auto top = Teuchos::getParametersFromYamlString(yaml);
+  flatten(*top, "", out);  // the top list is the deck's "talus:" section itself
+  return out;
+}
+}  // namespace
+
+std::vector<std::string> deck_changes(const std::string& held_yaml, const Deck& now,
+                                      const std::function<bool(const std::string&)>& allowed) {
+  const auto was = leaves(held_yaml), is = leaves(deck_to_yaml(now));
+  std::vector<std::string> out;
+  auto note = [&](const std::string& key, const std::string& a, const std::string& b) {
+    if (!allowed(key)) out.push_back("key '" + key + "' was " + a + ", now " + b);
+  };
+  for (const auto& [k, v] : was) {
+    auto it = is.find(k);
+    if (it == is.end()) note(k, v, "absent");
+    else if (it->second != v) note(k, v, it->second);
+  }
+  for (const auto& [k, v] : is)
+    if (!was.count(k)) note(k, "absent", v);
+  return out;
+}
+
+}  // namespace talus

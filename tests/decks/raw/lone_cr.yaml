@@ -1,0 +1,1 @@
+talus:  run:    seed: 1

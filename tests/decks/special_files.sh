@@ -1,0 +1,44 @@
+#!/bin/bash
+# Files that are not decks get exit 2 and a message naming the file and the reason, within
+# 20 s each (a FIFO and /dev/zero were read without end); and a deck and an output folder
+# whose paths have spaces run. special_files.sh TALUS OUT GOOD_DECK
+set -u
+talus=$1 out=$2 good=$3
+rm -rf "$out" && mkdir -p "$out"
+fails=0
+expect() {  # expect FILE MESSAGE-REGEX
+  local msg rc
+  msg=$(timeout 20 "$talus" check "$1" 2>&1)
+  rc=$?
+  if [ $rc -ne 2 ] || ! grep -Eq "^talus: deck $(printf '%s' "$1" | sed 's/[.[\*^$/]/\\&/g'): $2\$" <<< "$msg"; then
+    echo "FAIL: $1: exit $rc, '$msg' (wanted exit 2 and '$2')"
+    fails=$((fails + 1))
+  else
+    echo "ok: $1: $msg"
+  fi
+}
+mkfifo "$out/fifo.yaml"
+expect "$out/fifo.yaml" "not a regular file \(a FIFO, device or socket\): a deck is read from a file"
+expect /dev/zero "not a regular file \(a FIFO, device or socket\): a deck is read from a file"
+mkdir "$out/dir.yaml"
+expect "$out/dir.yaml" "cannot open the file \(a directory, not a deck\)"
+truncate -s 5M "$out/huge.yaml"
+expect "$out/huge.yaml" "5242880 bytes, more than a deck can be \(the limit is 4 MiB\)"
+{ printf "talus:\n  run:\n    title: '"; head -c 1000000 /dev/zero | tr '\0' a; printf "'\n"; } > "$out/long_line.yaml"
+expect "$out/long_line.yaml" "line 3: longer than 10000 characters: no deck value needs that"
+# Unreadable: as root the mode does not stop reading, so only where it does.
+printf 'talus:\n  run:\n    seed: 1\n' > "$out/unreadable.yaml" && chmod 000 "$out/unreadable.yaml"
+if ! cat "$out/unreadable.yaml" > /dev/null 2>&1; then
+  expect "$out/unreadable.yaml" "cannot open the file \(Permission denied\)"
+else
+  echo "unreadable: this user reads a mode-000 file (root); covered by the directory case"
+fi
+mkdir -p "$out/a deck dir"
+cp "$good" "$out/a deck dir/my deck.yaml"
+if "$talus" run "$out/a deck dir/my deck.yaml" --out "$out/out dir/run 1" --quiet && [ -s "$out/out dir/run 1/summary.json" ]; then
+  echo "ok: paths with spaces run"
+else
+  echo "FAIL: a deck and an output folder with spaces in their paths"
+  fails=$((fails + 1))
+fi
+exit $fails
