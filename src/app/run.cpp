@@ -18,6 +18,7 @@
 #include "kernels/types.hpp"
 #include "sim/diagnostics.hpp"
 #include "core/model.hpp"
+#include "io/dir_lock.hpp"
 #include "sim/simulation.hpp"
 
 namespace talus {
@@ -162,6 +163,13 @@ int run_deck(const Deck& deck, const RunOptions& opt) {
   const int rank = run_rank();
   std::string dir = opt.out.empty() ? "out/" + deck.name : opt.out;
   if (opt.restart) check_restart(dir, deck);
+  DirLock lock;
+  std::string holder;
+  int locked = rank != 0 || lock.acquire(dir, holder);
+  MPI_Bcast(&locked, 1, MPI_INT, 0, run_comm());  // every rank of the run stops, not rank 0 alone
+  if (!locked)
+    throw DeckError("--out " + dir + ": another talus run (pid " + holder +
+                    ") is writing there; wait for it or choose another --out");
   Output out(dir, rank == 0, opt.quiet);
   out.write("deck.yaml", deck_to_yaml(deck));
   std::istringstream banner(version_text());

@@ -249,3 +249,8 @@ talus_deck_test(deck_column_floor_shorter_than_grain DECK ${_col} EXPECT_RC 2 WH
 talus_deck_test(deck_column_too_many_grains DECK ${_col} EXPECT_RC 2 WHOLE_LINE LABELS unit
                 REGEX "talus: deck [^ ]*tiny_column[.]yaml: key 'column/aspect_ratio': about 8[.]07e[+]09 grains [(]column/width 50 m, H0/L0 50[)]: more than the 2e[+]07 a run can hold"
                 ARGS run @DECK@ --out @OUT@/run --set column/width=50 --set column/aspect_ratio=50)
+# Two runs into one --out at once: a lock (tests/decks/out_lock.sh).
+add_test(NAME deck_out_lock
+         COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/out_lock.sh $<TARGET_FILE:talus>
+                 ${CMAKE_SOURCE_DIR}/inputs/validation/free_fall.yaml ${CMAKE_CURRENT_BINARY_DIR}/out/out_lock)
+set_tests_properties(deck_out_lock PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV}" TIMEOUT 120)
