@@ -1,6 +1,7 @@
 // Checkpoints: the whole engine and run state, so that a restarted run continues bit for
 // bit. The bodies, disks and segments go through their field lists (io/state_h5.hpp).
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <limits>
 #include <sstream>
@@ -185,8 +186,27 @@ void Simulation::checkpoint() {
 bool Simulation::restore() {
   std::string p = out.path("checkpoint.h5");
   if (!std::filesystem::exists(p)) return false;
-  h5::File f(p, false);
-  CheckpointIO::load(*this, f);
+  // A checkpoint HDF5 reads but whose content is not a state (wrong shapes, NaN) is bad
+  // input (exit 2), not a blow-up of the run it would start.
+  auto corrupt = [&](const std::string& why) {
+    throw DeckError("--restart: " + p + ": " + why + " (a corrupt checkpoint; run without --restart to start afresh)");
+  };
+  try {
+    h5::File f(p, false);
+    CheckpointIO::load(*this, f);
+  } catch (const DeckError&) {
+    throw;
+  } catch (const std::exception& e) {
+    corrupt(e.what());
+  }
+  auto q = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), engine.bodies.q);
+  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), engine.bodies.v);
+  for (size_t k = 0; k < q.extent(0); ++k)
+    for (int c = 0; c < 3; ++c)
+      if (!std::isfinite(q(k, c)) || !std::isfinite(v(k, c)))
+        corrupt("bodies/" + std::string(std::isfinite(q(k, c)) ? "v" : "q") + " of body " + std::to_string(k) +
+                " is not a finite number");
+  if (!std::isfinite(time) || time < 0) corrupt("its time is not a finite number >= 0");
   out.log("resumed from " + p + " at t = " + std::to_string(time) + " s, step " + std::to_string(step));
   return true;
 }
