@@ -45,6 +45,14 @@ target_include_directories(talus_deps SYSTEM INTERFACE ${Trilinos_INCLUDE_DIRS} 
 target_link_libraries(talus_deps INTERFACE ${Trilinos_LIBRARIES} ${Trilinos_TPL_LIBRARIES} Kokkos::kokkos
                       MPI::MPI_CXX ${HDF5_C_LIBRARIES} ${GMSH_LIBRARY} nlohmann_json::nlohmann_json)
 target_compile_definitions(talus_deps INTERFACE TALUS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+# TALUS_SANITIZE: every talus object (the program, its tests, the fuzzer) built with
+# AddressSanitizer and UBSan; Trilinos, MPI and HDF5 stay uninstrumented (cmake/sanitize.sh).
+option(TALUS_SANITIZE "build talus with -fsanitize=address,undefined" OFF)
+if(TALUS_SANITIZE)
+  target_compile_options(talus_deps INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=undefined)
+  target_link_options(talus_deps INTERFACE -fsanitize=address,undefined)
+endif()
 # An object library, not a static one: modules register their deck checks at static
 # initialisation, and a static archive would drop a unit nothing references (its checks with
 # it), so a test binary could validate decks less than talus does.

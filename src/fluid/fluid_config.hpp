@@ -56,6 +56,7 @@ enum class Convection { Conservative, Advective };
 enum class SubscaleProjection { None, Orthogonal };
 
 struct FluidConfig {
+  std::string deck_file;  // for errors found once the mesh exists (a gmsh file's groups)
   std::string case_name = "none";
   double density = 1000.0;
   double viscosity = 1e-3;

@@ -189,10 +189,29 @@ void check_mesh_sizes(const Deck& deck) {
   if (!(deck.num("fluid/mesh/grow_length") > 0)) bad("fluid/mesh/grow_length", "must be above 0 with fluid/mesh/h_far");
 }
 
+// Boundary conditions name groups of the mesh: the built-in geometries' groups are known
+// here; a gmsh file's are checked when it is read (FluidSolver, the same message).
+void check_bc_groups(const Deck& deck) {
+  if (!deck.has("fluid/bc")) return;
+  const std::string type = deck.text("fluid/mesh/type");
+  std::vector<std::string> groups;
+  if (type == "rectangle") groups = {"bottom", "right", "top", "left"};
+  else if (type == "channel_cylinder") groups = {"inlet", "outlet", "walls", "cylinder"};
+  else return;
+  for (const auto& name : deck.names("fluid/bc"))
+    if (std::find(groups.begin(), groups.end(), name) == groups.end()) {
+      std::string have;
+      for (const auto& g : groups) have += " " + g;
+      throw DeckError("deck " + deck.file + ": key 'fluid/bc/" + name + "': no boundary group of that name in the " +
+                      type + " mesh (have:" + have + ")");
+    }
+}
+
 }  // namespace
 
 [[maybe_unused]] const bool fluid_registered = register_schema(2, fluid_schema);
 [[maybe_unused]] const bool mesh_checked = register_deck_check("*", check_mesh_sizes);
+[[maybe_unused]] const bool bc_checked = register_deck_check("*", check_bc_groups);
 
 namespace fluid {
 
@@ -221,6 +240,7 @@ void copy2(const std::vector<double>& a, double* d, size_t n = 2) {
 
 FluidConfig config_from_deck(const Deck& deck) {
   FluidConfig c;
+  c.deck_file = deck.file;
   if (!deck.has("fluid")) return c;
   c.case_name = deck.text("fluid/case");
   c.density = deck.num("fluid/density");

@@ -198,9 +198,10 @@ void FluidSolver::setup_boundary_conditions() {
     const int g = mesh_.group(bc.group);
     if (g < 0) {
       std::ostringstream msg;
-      msg << "fluid/bc/" << bc.group << ": no boundary group of that name in the mesh (have:";
+      msg << "deck " << cfg_.deck_file << ": key 'fluid/bc/" << bc.group
+          << "': no boundary group of that name in the mesh (have:";
       for (auto& n : mesh_.group_names) msg << " " << n;
-      throw std::runtime_error(msg.str() + ")");
+      throw DeckError(msg.str() + ")");
     }
     auto nodes = mesh_.group_nodes(g);
     double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};

@@ -160,11 +160,20 @@ Mesh extract_mesh() {
   if (etags.empty()) throw std::runtime_error("fluid mesh: no 3-node triangles");
   m.tri.resize(enodes.size());
   for (size_t i = 0; i < enodes.size(); ++i) m.tri[i] = index.at(enodes[i]);
-  // Orient every triangle counter-clockwise.
+  // Orient every triangle counter-clockwise; a flat one (a gmsh file can hold it) has no
+  // shape-function gradients: refused, relative to the mesh's extent.
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  for (size_t i = 0; 2 * i < m.x.size(); ++i)
+    for (int d = 0; d < 2; ++d) lo[d] = std::min(lo[d], m.x[2 * i + d]), hi[d] = std::max(hi[d], m.x[2 * i + d]);
+  const double flat = 1e-14 * ((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]));
   for (size_t t = 0; t < etags.size(); ++t) {
     long long* n = &m.tri[3 * t];
     double ax = m.x[2 * n[1]] - m.x[2 * n[0]], ay = m.x[2 * n[1] + 1] - m.x[2 * n[0] + 1];
     double bx = m.x[2 * n[2]] - m.x[2 * n[0]], by = m.x[2 * n[2] + 1] - m.x[2 * n[0] + 1];
+    if (!(std::fabs(ax * by - ay * bx) > flat))
+      throw std::runtime_error("triangle " + std::to_string(etags[t]) + " has zero area (nodes " +
+                               std::to_string(tags[n[0]]) + " " + std::to_string(tags[n[1]]) + " " +
+                               std::to_string(tags[n[2]]) + ": repeated or in a line)");
     if (ax * by - ay * bx < 0) std::swap(n[1], n[2]);
   }
   // Keep only nodes of triangles (a geometry point such as a circle centre is a node too).
@@ -196,7 +205,12 @@ Mesh extract_mesh() {
     for (int e : ents) {
       std::vector<std::size_t> lt, ln;
       gmsh::model::mesh::getElementsByType(1, lt, ln, e);
-      for (auto n : ln) edges.push_back(index.at(n));
+      for (auto n : ln) {
+        auto it = index.find(n);
+        if (it == index.end() || it->second < 0)
+          throw std::runtime_error("boundary group '" + name + "': node " + std::to_string(n) + " is on no triangle");
+        edges.push_back(it->second);
+      }
     }
     m.group_names.push_back(name);
     m.group_edges.push_back(edges);
@@ -314,23 +328,33 @@ Mesh build_mesh(const MeshSpec& spec, MPI_Comm comm) {
   return m;
 }
 
-std::string mesh_file_error(const std::string& file) {
-  if (!std::filesystem::is_regular_file(file)) return "no such file";
-  std::string why;
+MeshFileCheck check_mesh_file(const std::string& file) {
+  MeshFileCheck c;
+  if (!std::filesystem::is_regular_file(file)) {
+    c.unreadable = "no such file";
+    return c;
+  }
   gmsh::initialize();
   gmsh::option::setNumber("General.Terminal", 0);
   try {
     gmsh::open(file);
     std::vector<int> types;
     gmsh::model::mesh::getElementTypes(types, 2);
-    if (types.empty()) why = "no 2-d elements in it";
+    if (types.empty()) c.unreadable = "no 2-d elements in it";
   } catch (const std::string& e) {  // gmsh 4.8 throws strings
-    why = e;
+    c.unreadable = e;
   } catch (const std::exception& e) {
-    why = e.what();
+    c.unreadable = e.what();
+  }
+  if (c.unreadable.empty()) {
+    try {
+      c.groups = extract_mesh().group_names;
+    } catch (const std::exception& e) {
+      c.unsound = e.what();
+    }
   }
   gmsh::finalize();
-  return why;
+  return c;
 }
 
 }  // namespace talus::fluid

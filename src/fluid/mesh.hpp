@@ -32,8 +32,14 @@ Mesh build_mesh(const MeshSpec& spec, MPI_Comm comm);
 
 // Serial part, exposed for tests: gmsh only, no renumbering.
 Mesh generate_mesh_gmsh(const MeshSpec& spec);
-// "" when gmsh reads the .msh file, else gmsh's reason (checked when a deck is loaded).
-std::string mesh_file_error(const std::string& file);
+// A .msh file as a deck names it (checked when the deck is loaded): unreadable holds gmsh's
+// reason, unsound what makes its mesh unusable (a flat triangle, a boundary edge off the
+// triangles), groups the names of its boundary groups; both strings empty when it is usable.
+struct MeshFileCheck {
+  std::string unreadable, unsound;
+  std::vector<std::string> groups;
+};
+MeshFileCheck check_mesh_file(const std::string& file);
 // Renumber nodes along the longer axis of the bounding box and split them into
 // nranks contiguous blocks.
 void partition_mesh(Mesh& m, int nranks);

@@ -1,5 +1,5 @@
 // Check-time validation of the fluid section beyond the schema: sizes that must be above 0,
-// a mesh file gmsh must read, and the solver settings by Belos' and Ifpack2's own lists of
+// a mesh file gmsh must read (sound, with the groups the boundary conditions name), and the solver settings by Belos' and Ifpack2's own lists of
 // valid parameters, then by building them on a 2 x 2 matrix. Bad input exits 2 before a run
 // instead of an exception in the middle of one.
 #include <BelosSolverFactory.hpp>
@@ -9,6 +9,7 @@
 #include <Ifpack2_Parameters.hpp>
 #include <Ifpack2_Relaxation.hpp>
 #include <Teuchos_DefaultMpiComm.hpp>
+#include <algorithm>
 #include <regex>
 #include <sstream>
 
@@ -86,8 +87,15 @@ void check_fluid(const Deck& deck) {
   for (const char* key : {"fluid/density", "fluid/viscosity", "fluid/dt", "fluid/mesh/h"})
     if (!(deck.num(key) > 0)) bad(key, "must be above 0");
   if (cfg.mesh.type == "file") {
-    const std::string why = mesh_file_error(cfg.mesh.file);
-    if (!why.empty()) bad("fluid/mesh/file", "gmsh cannot read '" + cfg.mesh.file + "': " + why);
+    const MeshFileCheck mf = check_mesh_file(cfg.mesh.file);
+    if (!mf.unreadable.empty()) bad("fluid/mesh/file", "gmsh cannot read '" + cfg.mesh.file + "': " + mf.unreadable);
+    if (!mf.unsound.empty()) bad("fluid/mesh/file", "'" + cfg.mesh.file + "' is not a usable mesh: " + mf.unsound);
+    for (const auto& bc : cfg.bcs)  // the built-in geometries' groups: check_bc_groups
+      if (std::find(mf.groups.begin(), mf.groups.end(), bc.group) == mf.groups.end()) {
+        std::string have;
+        for (const auto& g : mf.groups) have += " " + g;
+        bad("fluid/bc/" + bc.group, "no boundary group of that name in the mesh (have:" + have + ")");
+      }
   }
   if (deck.text("fluid/grain_pressure") == "refreshed" && deck.text("fluid/grain_drag") == "held")
     bad("fluid/grain_pressure", "'refreshed' refreshes the drag too: it needs fluid/grain_drag: refreshed, not held");

@@ -210,6 +210,20 @@ deck_cli_test(deck_fluid_mesh_file_unreadable DECK ${_fluid} EXPECT_RC 2
 deck_cli_test(deck_fluid_mesh_file_missing DECK ${_fluid} EXPECT_RC 2
               REGEX "key 'fluid/mesh/file': gmsh cannot read '[^']*no_such[.]msh': no such file"
               ARGS check @DECK@ --set fluid/mesh/type=file --set fluid/mesh/file=@OUT@/no_such.msh)
+# Meshes read from gmsh files (tests/decks/meshes/): a flat triangle, a boundary edge on a
+# node of no triangle, boundary conditions on groups the file lacks; and a sound one runs.
+set(_msh ${TALUS_DECKS_DIR}/meshes)
+deck_cli_test(deck_fluid_mesh_flat_triangle DECK ${_fluid} EXPECT_RC 2
+              REGEX "key 'fluid/mesh/file': '[^']*flat_triangle[.]msh' is not a usable mesh: triangle 5 has zero area [(]nodes 1 2 5: repeated or in a line[)]"
+              ARGS check @DECK@ --set fluid/mesh/type=file --set fluid/mesh/file=${_msh}/flat_triangle.msh)
+deck_cli_test(deck_fluid_mesh_stray_edge DECK ${_fluid} EXPECT_RC 2
+              REGEX "key 'fluid/mesh/file': '[^']*stray_edge[.]msh' is not a usable mesh: boundary group 'walls': node 9 is on no triangle"
+              ARGS check @DECK@ --set fluid/mesh/type=file --set fluid/mesh/file=${_msh}/stray_edge.msh)
+deck_cli_test(deck_fluid_mesh_file_groups DECK ${_fluid} EXPECT_RC 2
+              REGEX "key 'fluid/bc/bottom': no boundary group of that name in the mesh [(]have: floor walls[)]"
+              ARGS run @DECK@ --out @OUT@/run --set fluid/mesh/type=file --set fluid/mesh/file=${_msh}/square.msh)
+deck_cli_test(deck_fluid_mesh_file_runs DECK ${_msh}/square_rest.yaml EXPECT_RC 0
+              REGEX "fluid step t=0.02: 0 nonlinear iterations" ARGS run @DECK@ --out @OUT@/run --set fluid/mesh/file=${_msh}/square.msh)
 deck_cli_test(deck_run_bad_belos_writes_nothing DECK ${TALUS_DECKS_DIR}/bad/belos_unknown_key.yaml EXPECT_RC 2
               REGEX "key 'fluid/belos/Maximum Iteration': not a parameter of Belos GMRES" ABSENT @OUT@/run
               ARGS run @DECK@ --out @OUT@/run)

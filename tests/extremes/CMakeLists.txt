@@ -1,14 +1,14 @@
 # The extremes suite (label extremes, docs/extremes.md): reduced-scale runs with one
 # setting pushed to its limit. Each asserts, through extreme.cmake, finite numbers, the
 # largest interpenetration from the positions below 1 % of d (or reported: how deep, when,
-# where), E_d >= -1e-6 E_p(0) (or, for the immersed runs, reported: see ENERGY), and the
-# outcome the extreme should have.
+# where), E_d >= -1e-6 E_p(0), and the outcome the extreme should have, bounded from both
+# sides where a seed spread measures it (tests/extremes/spread.py).
 set(XD ${CMAKE_CURRENT_SOURCE_DIR})
 
 # talus_extreme(NAME DECK [SETS k=v ...] [CHECKS key:lo:hi ...] [SERIES col:lo:hi ...]
-#               [REF_SETS k=v ...] [LESS key ...] [LOG regex] [ENERGY reported])
+#               [REF_SETS k=v ...] [LESS key ...] [LOG regex])
 function(talus_extreme name deck)
-  cmake_parse_arguments(T "" "LOG;ENERGY" "SETS;CHECKS;SERIES;REF_SETS;LESS" ${ARGN})
+  cmake_parse_arguments(T "" "LOG" "SETS;CHECKS;SERIES;REF_SETS;LESS" ${ARGN})
   set(defs -DTALUS=$<TARGET_FILE:talus> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/extremes_${name} -DDECK=${deck})
   foreach(v SETS CHECKS SERIES LESS)
     string(REPLACE ";" "|" joined "${T_${v}}")
@@ -18,7 +18,7 @@ function(talus_extreme name deck)
     string(REPLACE ";" "|" joined "${T_REF_SETS}")
     list(APPEND defs "-DREF_SETS=${joined}")
   endif()
-  list(APPEND defs "-DLOG=${T_LOG}" "-DENERGY=${T_ENERGY}")
+  list(APPEND defs "-DLOG=${T_LOG}")
   add_test(NAME extremes_${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${XD}/extreme.cmake)
   set_tests_properties(extremes_${name} PROPERTIES LABELS extremes ENVIRONMENT "${TALUS_TEST_ENV};OMP_NUM_THREADS=1")
 endfunction()
@@ -26,23 +26,30 @@ endfunction()
 # H0/L0 = 0.125: a short column keeps its height; almost no grain moves.
 talus_extreme(aspect_ratio_short ${XD}/column.yaml SETS column/width=0.12 column/aspect_ratio=0.125
               CHECKS collapse.Hf_over_H0:0.9:1.1 collapse.runout:0:0.05 fabric.moving_grains:0:5)
-# H0/L0 = 16: a tower one grain wide falls and runs out many L0 (the 0.4 s window ends before rest).
+# H0/L0 = 16: a tower one grain wide falls and runs out many L0 (the 0.4 s window ends before
+# rest). Bounds: mean +- 3 sd over seeds 1-8 (spread.py): runout 11.32 +- 0.78, Hf/H0 0.171 +- 0.029.
 talus_extreme(aspect_ratio_tall ${XD}/column.yaml SETS column/width=0.01 column/aspect_ratio=16 column/settle_max_time=1.0
-              CHECKS collapse.runout:3:50 collapse.Hf_over_H0:0:0.5)
+              CHECKS collapse.runout:8.98:13.67 collapse.Hf_over_H0:0.085:0.257)
 # theta0 = 0: the brick wall barely collapses (paper, section IV).
 talus_extreme(brick_wall ${XD}/column.yaml SETS column/orientation=oriented column/theta0=0
               CHECKS collapse.runout:0:0.05 fabric.moving_grains:0:2 collapse.at_rest:1:1)
 # mu = 0: frictionless grains spread to the far wall (runout 5 L0) and keep a quarter of H0.
 talus_extreme(friction_zero ${XD}/column.yaml SETS physics/friction_grain=0 physics/friction_wall=0
               CHECKS collapse.runout:3:5.01 collapse.Hf_over_H0:0:0.5)
-# mu = 10 runs out less than mu = 0 (the same sample: preparation is frictionless either way).
-talus_extreme(friction_ten ${XD}/column.yaml SETS physics/friction_grain=10 physics/friction_wall=10
-              CHECKS collapse.at_rest:1:1 collapse.Hf_over_H0:0.8:1.1
-              REF_SETS physics/friction_grain=0 physics/friction_wall=0 LESS collapse.runout)
-# A time step 10x the default (1e-3 s): sub-stepping bounds each move, so the collapse is
-# that of the tiny column at 2e-4 s (runout 1.20).
-talus_extreme(time_step_10x ${XD}/column.yaml SETS nscd/dt=1e-3 column/preparation_dt=2e-4
-              CHECKS collapse.runout:0.9:1.5 collapse.at_rest:1:1 SERIES substeps:2:64)
+# mu = 10 on the wide column (400 grains; the tiny column's runout spreads over 0-1.2 L0 with
+# the seed): at rest, Hf/H0 and runout in the mu = 10 band over seeds 1-8 (1.003 +- 0.021,
+# 0.665 +- 0.276, spread.py), and a runout below the default friction's (mu_g 0.9, mu_w 0.3)
+# on the same sample, as on all 8 seeds (by 0.10 to 0.81 L0; preparation is frictionless).
+talus_extreme(friction_ten ${CMAKE_SOURCE_DIR}/tests/decks_ok/wide_column.yaml SETS physics/friction_grain=10 physics/friction_wall=10
+              CHECKS collapse.at_rest:1:1 collapse.Hf_over_H0:0.940:1.067 collapse.runout:0:1.49
+              REF_SETS physics/friction_grain=0.9 physics/friction_wall=0.3 LESS collapse.runout)
+# A time step 10x the deck's (2e-3 s on the wide column): sub-stepping bounds each move, so
+# the collapse stays inside the seed band of the 2e-4 s runs (tests/regression/wide_column.json:
+# runout 1.051 +- 3 x 0.159, Hf/H0 1.003 +- 3 x 0.021). Over seeds 1-8 the 10x runs give
+# 0.990 +- 0.169 and 1.002 +- 0.022.
+talus_extreme(time_step_10x ${CMAKE_SOURCE_DIR}/tests/decks_ok/wide_column.yaml SETS nscd/dt=2e-3 column/preparation_dt=2e-4
+              CHECKS collapse.runout:0.574:1.529 collapse.Hf_over_H0:0.938:1.067 collapse.at_rest:1:1
+              SERIES substeps:2:64)
 # nscd/tol 1e-12, capped at 20 iterations: every solve stops at the cap, is split and then
 # accepted and counted; the run goes on (the sample is made at 1e-6).
 talus_extreme(tolerance_1e-12_capped ${XD}/column.yaml
@@ -64,21 +71,20 @@ talus_extreme(one_grain ${XD}/one_grain.yaml CHECKS final.ep:2.10e-4:2.13e-4 fin
 talus_extreme(overlap_reported ${CMAKE_SOURCE_DIR}/tests/decks_ok/overlapping_pair.yaml SETS run/max_overlap=0
               CHECKS overlap.exceeded:1:1 overlap.max_over_d:0.59:0.61 overlap.grain_a:0:0 overlap.grain_b:1:1)
 
-# Immersed extremes. The coupled scheme injects energy right after the release (E_d dips
-# to about -1e-4 E_p(0), more when the porosity is clamped): the tests assert that the run
-# reports it (ENERGY reported; docs/extremes.md), not that it is absent.
+# Immersed extremes: E_d (with the fluid's kinetic energy and the buoyant weight) never
+# below -1e-6 E_p(0), as for the dry ones (docs/extremes.md).
 # rho_f/rho = 0.99: nearly neutrally buoyant grains (g* = g/100) spread less than in water
 # in the same 0.1 s (0.003 L0 against 0.014 L0).
 talus_extreme(neutrally_buoyant ${XD}/immersed.yaml SETS fluid/density=1821.6 column/max_time=0.1
-              CHECKS collapse.runout:0:0.01 ENERGY reported
+              CHECKS collapse.runout:0:0.01
               REF_SETS column/max_time=0.1 LESS collapse.runout)
 # Fluid elements of 1 grain length (7 mm, about d x 3) and of 10 (7 cm: one element over
 # the column's height) both run; the fine mesh sees the packing's porosity down to its floor.
 talus_extreme(fluid_mesh_1_grain_length ${XD}/immersed.yaml SETS fluid/mesh/h=0.007 fluid/dt=1e-3 column/max_time=0.1
-              CHECKS fluid.nodes:250:400 collapse.runout:0:0.1 ENERGY reported)
+              CHECKS fluid.nodes:250:400 collapse.runout:0:0.1)
 talus_extreme(fluid_mesh_10_grain_lengths ${XD}/immersed.yaml SETS fluid/mesh/h=0.07 column/max_time=0.1
-              CHECKS fluid.nodes:4:20 collapse.runout:0:0.1 ENERGY reported)
+              CHECKS fluid.nodes:4:20 collapse.runout:0:0.1)
 # Porosity driven to its floor: fluid/porosity_min = 0.3, above the packing's nodal porosity,
 # so the clamp holds at several nodes (counted and logged); the run stays sound.
 talus_extreme(porosity_floor ${XD}/immersed.yaml SETS fluid/porosity_min=0.3 column/max_time=0.1
-              CHECKS fluid.max_clamped_nodes:1:1000 ENERGY reported LOG "porosity clamped to fluid/porosity_min at [0-9]+ nodes")
+              CHECKS fluid.max_clamped_nodes:1:1000 LOG "porosity clamped to fluid/porosity_min at [0-9]+ nodes")

@@ -6,8 +6,6 @@
 #   REF_SETS   overrides of a second, reference run of the same deck (also sound), and
 #   LESS       "key|...": the run's key below the reference run's
 #   LOG        a regular expression log.txt must match
-#   ENERGY     "reported": E_d below -1e-6 E_p(0) passes when the run reports it (the
-#              immersed runs: their coupling injects energy, docs/extremes.md)
 include(${CMAKE_CURRENT_LIST_DIR}/../summary.cmake)
 
 # series_max(DIR COLUMN VAR): the largest value of COLUMN in DIR/series.csv.
@@ -68,12 +66,6 @@ function(assert_sound dir)
       message(FATAL_ERROR "min E_d = ${ed} E_p(0) reported as injected energy")
     endif()
     message(STATUS "min E_d / E_p(0) = ${ed} >= -1e-6")
-  elseif(ENERGY STREQUAL "reported")
-    file(READ ${dir}/log.txt log)
-    if(NOT injected EQUAL 1 OR NOT log MATCHES "warning: energy injected: the dissipated energy E_d fell to [-0-9.e+]+ J/m = [-0-9.e+]+ E_p\\(0\\) at t = [0-9.e+-]+ s")
-      message(FATAL_ERROR "min E_d = ${ed} E_p(0) below -1e-6 and not reported")
-    endif()
-    message(STATUS "min E_d / E_p(0) = ${ed} below -1e-6, reported (ENERGY reported)")
   else()
     message(FATAL_ERROR "min E_d / E_p(0) = ${ed} below -1e-6: the run injected energy")
   endif()

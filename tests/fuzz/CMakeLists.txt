@@ -9,6 +9,18 @@ add_test(NAME deck_fuzz_short COMMAND deck_fuzz --iterations 10000 --seed 1 ${TA
 set_tests_properties(deck_fuzz_short PROPERTIES LABELS unit TIMEOUT 600 ENVIRONMENT "${TALUS_TEST_ENV}")
 add_test(NAME deck_fuzz_long COMMAND deck_fuzz --iterations 200000 --seed 2 ${TALUS_FUZZ_SEEDS})
 set_tests_properties(deck_fuzz_long PROPERTIES LABELS "slow;fuzz" TIMEOUT 3600 ENVIRONMENT "${TALUS_TEST_ENV}")
+# A sample of the accepted decks run for a few steps (not only loaded): derived from the small
+# decks, whose runs take seconds; exit 0, 1 or 2 with a message, never a crash, a hang or a
+# sanitizer report (cmake/sanitize.sh runs it with every talus object instrumented).
+set(TALUS_FUZZ_RUN_SEEDS ${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_column.yaml ${CMAKE_SOURCE_DIR}/tests/extremes/column.yaml
+    ${CMAKE_SOURCE_DIR}/tests/extremes/immersed.yaml ${CMAKE_SOURCE_DIR}/tests/extremes/one_grain.yaml
+    ${CMAKE_SOURCE_DIR}/inputs/validation/stack.yaml ${CMAKE_SOURCE_DIR}/inputs/validation/incline_slide.yaml
+    ${CMAKE_SOURCE_DIR}/inputs/fluid_cavity.yaml)
+add_test(NAME deck_fuzz_run_accepted
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_accepted.py --fuzz $<TARGET_FILE:deck_fuzz>
+                 --talus $<TARGET_FILE:talus> --out ${CMAKE_CURRENT_BINARY_DIR}/out/run_accepted --count 40 --seed 5
+                 ${TALUS_FUZZ_RUN_SEEDS})
+set_tests_properties(deck_fuzz_run_accepted PROPERTIES LABELS "unit;fuzz" TIMEOUT 1800 ENVIRONMENT "${TALUS_TEST_ENV}")
 # Inputs that once broke talus (tests/decks/bad, each fixed in its time) and any the fuzzer
 # finds (saved with --save into tests/fuzz/corpus/), replayed under the same contract.
 file(GLOB TALUS_FUZZ_CORPUS ${CMAKE_SOURCE_DIR}/tests/decks/bad/* ${CMAKE_CURRENT_SOURCE_DIR}/corpus/*)

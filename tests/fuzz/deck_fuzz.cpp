@@ -6,6 +6,8 @@
 // fails the test, a hang is caught by its timeout. Failing inputs are written to --save DIR.
 //   deck_fuzz [--iterations N] [--seed S] [--save DIR] FILE...   (mutate the files)
 //   deck_fuzz --replay FILE...                                     (load the files as they are)
+//   deck_fuzz --keep DIR --keep-max N ...   also write the first N accepted decks to DIR (the
+//                                           runs of tests/fuzz/run_accepted.py)
 #include <mpi.h>
 
 #include <chrono>
@@ -164,7 +166,8 @@ int main(int argc, char** argv) {
   }
   long iterations = 10000;
   unsigned long long seed = 1;
-  std::string save;
+  std::string save, keep;
+  long keep_max = 0;
   bool replay = false;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
@@ -172,6 +175,8 @@ int main(int argc, char** argv) {
     if (a == "--iterations" && i + 1 < argc) iterations = std::stol(argv[++i]);
     else if (a == "--seed" && i + 1 < argc) seed = std::stoull(argv[++i]);
     else if (a == "--save" && i + 1 < argc) save = argv[++i];
+    else if (a == "--keep" && i + 1 < argc) keep = argv[++i];
+    else if (a == "--keep-max" && i + 1 < argc) keep_max = std::stol(argv[++i]);
     else if (a == "--replay") replay = true;
     else files.push_back(a);
   }
@@ -206,6 +211,9 @@ int main(int argc, char** argv) {
       const int r = load(text, "fuzz_" + std::to_string(k) + ".yaml", why);
       accepted += r == 1;
       if (r < 0) report(text, why, k);
+      if (r == 1 && accepted <= keep_max && !keep.empty())
+        std::ofstream(keep + "/accepted_" + std::to_string(seed) + "_" + std::to_string(k) + ".yaml", std::ios::binary)
+            << text;
     }
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
