@@ -16,7 +16,7 @@ PKGS=(build-essential cmake git pkg-config dpkg-dev ca-certificates xz-utils
       openmpi-bin libopenmpi-dev libhdf5-openmpi-dev libgmsh-dev
       libblas-dev liblapack-dev libgtest-dev libgmock-dev
       python3 python3-numpy python3-matplotlib python3-h5py python3-yaml
-      nlohmann-json3-dev)
+      nlohmann-json3-dev locales)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

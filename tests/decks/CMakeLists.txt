@@ -55,6 +55,11 @@ deck_raw_test(utf16 "line 1: UTF-16 text [(]a byte-order mark[)]: save the deck 
 # Files that are not decks: a FIFO, /dev/zero, a directory, an unreadable file, 5 MB, a 1 MB
 # line. Exit 2 and the reason, within a time bound (a FIFO or /dev/zero once hung). And
 # paths with spaces run.
+# A non-C locale (decimal comma): the same deck, the same state, C-formatted outputs.
+add_test(NAME deck_locale_de
+         COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/locale.sh $<TARGET_FILE:talus> ${TALUS_DECKS_DIR}/good/tiny_run.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/out/locale_de)
+set_tests_properties(deck_locale_de PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV}" TIMEOUT 300)
 add_test(NAME deck_special_files
          COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/special_files.sh $<TARGET_FILE:talus> ${CMAKE_CURRENT_BINARY_DIR}/out/special_files
                  ${TALUS_DECKS_DIR}/good/tiny_run.yaml)

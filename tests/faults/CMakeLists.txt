@@ -27,6 +27,13 @@ set_tests_properties(faults_kill_restart_immersed PROPERTIES LABELS faults ENVIR
 
 # A full disk: exit 1 with the reason, no result half-written (a write shim, and a tmpfs
 # where mount is allowed).
+# An output folder on a read-only file system or without permission (tests/faults/errno_shim.c).
+add_library(errno_shim MODULE errno_shim.c)
+target_link_libraries(errno_shim PRIVATE ${CMAKE_DL_LIBS})
+add_test(NAME faults_readonly_out
+         COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/readonly_out.sh $<TARGET_FILE:talus> $<TARGET_FILE:errno_shim>
+                 ${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_column.yaml ${CMAKE_CURRENT_BINARY_DIR}/out/readonly_out)
+set_tests_properties(faults_readonly_out PROPERTIES LABELS faults ENVIRONMENT "${TALUS_TEST_ENV}")
 add_library(enospc_shim MODULE enospc_shim.c)
 target_link_libraries(enospc_shim PRIVATE ${CMAKE_DL_LIBS})
 add_test(NAME faults_full_disk
