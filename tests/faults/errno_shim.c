@@ -55,24 +55,28 @@ typedef int (*unlink_f)(const char*);
 
 static mode_t mode_arg(int flags, va_list ap) { return (flags & O_CREAT) ? (mode_t)va_arg(ap, int) : 0; }
 
+/* open and open64: one body, the real function looked up by name. */
+static int shim_open(const char* name, const char* path, int flags, va_list ap) {
+  open_f real = (open_f)dlsym(RTLD_NEXT, name);
+  mode_t m = mode_arg(flags, ap);
+  FAIL_IF(writing(flags), path, -1);
+  return real(path, flags, m);
+}
+
 int open(const char* path, int flags, ...) {
-  REAL(open, open_f);
   va_list ap;
   va_start(ap, flags);
-  mode_t m = mode_arg(flags, ap);
+  int r = shim_open("open", path, flags, ap);
   va_end(ap);
-  FAIL_IF(writing(flags), path, -1);
-  return real_open(path, flags, m);
+  return r;
 }
 
 int open64(const char* path, int flags, ...) {
-  REAL(open64, open_f);
   va_list ap;
   va_start(ap, flags);
-  mode_t m = mode_arg(flags, ap);
+  int r = shim_open("open64", path, flags, ap);
   va_end(ap);
-  FAIL_IF(writing(flags), path, -1);
-  return real_open64(path, flags, m);
+  return r;
 }
 
 int openat(int dirfd, const char* path, int flags, ...) {
