@@ -10,8 +10,6 @@ foreach(a 0.5 2)
   endif()
   set(prev ${r})
 endforeach()
-# Lube et al. (2005): (Lf - L0)/L0 ~ 1.2 a below a = 1.8; at a = 2 at least 1.5 (and the
-# short column above 0.2).
-if(prev LESS 1.5)
-  message(FATAL_ERROR "runout at H0/L0 = 2 is ${prev}, expected > 1.5")
-endif()
+# At H0/L0 = 2 within the tiny column's seed band, mean +- 3 sd over seeds 1-8
+# (tests/extremes/spread.py: 2.226 +- 0.225; Lube et al. 2005, 1.2 a = 2.4, is inside).
+expect_in_range("runout at H0/L0 = 2" "${prev}" 1.551 2.901)

@@ -1,6 +1,6 @@
 #!/bin/bash
-# Files that are not decks get exit 2 and a message naming the file and the reason, within
-# 20 s each (a FIFO and /dev/zero were read without end); and a deck and an output folder
+# Files that are not decks, or nested deeper than any deck, get exit 2 and a message naming
+# the file and the reason, within 20 s each (a FIFO and /dev/zero were read without end); and a deck and an output folder
 # whose paths have spaces run. special_files.sh TALUS OUT GOOD_DECK
 set -u
 talus=$1 out=$2 good=$3
@@ -26,6 +26,20 @@ truncate -s 5M "$out/huge.yaml"
 expect "$out/huge.yaml" "5242880 bytes, more than a deck can be \(the limit is 4 MiB\)"
 { printf "talus:\n  run:\n    title: '"; head -c 1000000 /dev/zero | tr '\0' a; printf "'\n"; } > "$out/long_line.yaml"
 expect "$out/long_line.yaml" "line 3: longer than 10000 characters: no deck value needs that"
+# Deep nesting: 1,400 block levels under a free-form sublist (fluid/belos, handed to Belos)
+# and 380,000 flow brackets over as many lines, each within the size and line limits.
+/usr/bin/python3 - "$out" <<'PY'
+import sys
+out = sys.argv[1]
+head = ["talus:", "  scene:", "    kind: fluid", "  fluid:", "    case: rest", "    solver: belos", "    belos:"]
+n = 1400
+body = [" " * (2 * (i + 3)) + "k%d:" % i for i in range(n)] + [" " * (2 * (n + 3)) + "x: 1"]
+open(out + "/deep_block.yaml", "w").write("\n".join(head + body) + "\n")
+n = 380000
+open(out + "/deep_flow.yaml", "w").write("talus:\n  run:\n    seed: " + "   [\n" * n + "   ]\n" * n)
+PY
+expect "$out/deep_block.yaml" "key 'fluid/belos/k0': not a parameter of Belos GMRES"
+expect "$out/deep_flow.yaml" "not a valid YAML deck: error: Parser failure at line 4 column 4 of parseYamlStream"
 # Unreadable: as root the mode does not stop reading, so only where it does.
 printf 'talus:\n  run:\n    seed: 1\n' > "$out/unreadable.yaml" && chmod 000 "$out/unreadable.yaml"
 if ! cat "$out/unreadable.yaml" > /dev/null 2>&1; then

@@ -9,6 +9,9 @@ change of the physics to explain.
 
   make_reference.py --talus build/talus --deck tests/decks_ok/tiny_column.yaml \\
       --reference tests/regression/tiny_column.json --seeds 1-8
+  make_reference.py --talus build/talus --deck tests/decks_ok/tiny_immersed.yaml \\
+      --reference tests/regression/tiny_immersed.json --seeds 1-8 \\
+      --extra-keys collapse.U_fr,collapse.t_f_over_tau,fluid.final_ek
 """
 import argparse
 import json
@@ -28,7 +31,9 @@ def main():
     ap.add_argument("--deck", required=True)
     ap.add_argument("--reference", required=True)
     ap.add_argument("--seeds", default="1-8", help="first-last")
+    ap.add_argument("--extra-keys", default="", help="comma-separated keys beyond the default list")
     a = ap.parse_args()
+    keys = KEYS + [k for k in a.extra_keys.split(",") if k]
     first, last = (int(x) for x in a.seeds.split("-"))
     seeds = list(range(first, last + 1))
     by_seed = {}
@@ -41,10 +46,10 @@ def main():
             if r.returncode != 0:
                 sys.exit("seed %d: talus exited %d\n%s%s" % (s, r.returncode, r.stdout, r.stderr))
             summary = json.load(open(os.path.join(out, "summary.json")))
-            by_seed[s] = {k: summary[k] for k in KEYS}
+            by_seed[s] = {k: summary[k] for k in keys}
             print("seed %d: %s" % (s, " ".join("%s=%.4g" % (k, v) for k, v in by_seed[s].items())), flush=True)
     values = {}
-    for k in KEYS:
+    for k in keys:
         v = [by_seed[s][k] for s in seeds]
         m, sd = statistics.mean(v), statistics.stdev(v)
         half = max(3 * sd, 1e-6 * abs(m))
