@@ -20,6 +20,15 @@ namespace {
 });
 }  // namespace
 
+CouplingParams coupling_params(const Deck& deck) {
+  CouplingParams cp;
+  cp.rho = deck.num("fluid/density");
+  cp.eta = deck.num("fluid/viscosity");
+  cp.phi_min = deck.num("fluid/porosity_min");
+  cp.pore_response = deck.text("fluid/grain_pressure") == "refreshed";
+  return cp;
+}
+
 ImmersedFluid::ImmersedFluid(const Deck& deck, Output& out, double floor_end, double column_top, long release_step)
     : out_(out), release_step_(release_step) {
   fluid::FluidConfig cfg = fluid::config_from_deck(deck);
@@ -33,12 +42,7 @@ ImmersedFluid::ImmersedFluid(const Deck& deck, Output& out, double floor_end, do
     vp[0] = vp[1] = 0.0;
     vp[2] = rho_f * (g[0] * x + g[1] * (y - top));  // p = 0 on the top
   });
-  CouplingParams cp;
-  cp.rho = rho_f;
-  cp.eta = cfg.viscosity;
-  cp.phi_min = deck.num("fluid/porosity_min");
-  cp.pore_response = deck.text("fluid/grain_pressure") == "refreshed";
-  coupler_ = std::make_unique<Coupler>(solver_->mesh(), cp);
+  coupler_ = std::make_unique<Coupler>(solver_->mesh(), coupling_params(deck));
   auto area = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), coupler_->mesh().node_area);
   node_area_.assign(area.data(), area.data() + area.extent(0));  // for E_kf at every series row
   every_ = std::max(1, int(std::lround(cfg.dt / deck.num("nscd/dt"))));

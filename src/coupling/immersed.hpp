@@ -19,6 +19,10 @@
 
 namespace talus {
 
+// The coupling's parameters from an immersed deck (fluid density and viscosity, porosity
+// floor, pore response): the one place the deck reaches the drag and pressure forces.
+CouplingParams coupling_params(const Deck& deck);
+
 class ImmersedFluid {
  public:
   // Builds the mesh, the solver (fluid at rest, hydrostatic) and the coupler; the tank

@@ -9,3 +9,9 @@ endforeach()
 add_test(NAME coupling_threads COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:coupling_unit>
          -P ${CMAKE_CURRENT_SOURCE_DIR}/threads.cmake)
 set_tests_properties(coupling_threads PROPERTIES LABELS "unit;coupling" ENVIRONMENT "${TALUS_TEST_ENV}")
+# The immersed tank hydrostatic away from the grains, through talus run (the deck's gravity
+# reaches the fluid: buoyancy).
+add_test(NAME immersed_tank_hydrostatic
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hydrostatic.py $<TARGET_FILE:talus>
+                 ${CMAKE_SOURCE_DIR}/tests/extremes/immersed.yaml ${CMAKE_CURRENT_BINARY_DIR}/out/hydrostatic)
+set_tests_properties(immersed_tank_hydrostatic PROPERTIES LABELS "physics;coupling" ENVIRONMENT "${TALUS_TEST_ENV}")

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "core/deck.hpp"
+#include "coupling/immersed.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "helpers.hpp"
 
@@ -41,13 +43,10 @@ struct Settled {
 
 // One body of n disks (rotation frozen) released at rest; each step: exchange with the
 // fluid at rest (v = 0, hydrostatic p), then one grain step with the forces held.
-Settled settle(int n, double eta, double dt, double t_end) {
+Settled settle(int n, const CouplingParams& p, double eta_law, double dt, double t_end) {
   // 4 cm cells: 1 - phi < 1e-3 per disk, so phi hardly changes along the fall and the
   // velocity lags its quasi-steady value by little.
   const auto mesh = grid_mesh(5, 10, 0.2, 0.4);
-  CouplingParams p;
-  p.rho = kRhoF;
-  p.eta = eta;
   Coupler c(mesh, p);
   const auto rest = nodal_solution(mesh, [](double, double y, double* s) {
     s[0] = s[1] = 0;
@@ -67,7 +66,7 @@ Settled settle(int n, double eta, double dt, double t_end) {
   std::vector<double> ph(phi.data(), phi.data() + n);
   Settled s;
   s.v = -host(e.bodies.v)(0, 1);
-  s.u_root = terminal_speed(ph, eta);
+  s.u_root = terminal_speed(ph, eta_law);
   for (double x : ph) s.phi_min = std::min(s.phi_min, x);
   return s;
 }
@@ -94,6 +93,13 @@ fluid::FluidConfig closed_tank(int nx, int ny) {
   return cfg;
 }
 
+Settled settle(int n, double eta, double dt, double t_end) {
+  CouplingParams p;
+  p.rho = kRhoF;
+  p.eta = eta;
+  return settle(n, p, eta, dt, t_end);
+}
+
 }  // namespace
 
 TEST(CouplingSettling, SingleDiskReachesTheLawsTerminalVelocity) {
@@ -108,6 +114,16 @@ TEST(CouplingSettling, ThreeDiskGrainAtLowerReynolds) {
   const Settled s = settle(3, 1e-2, 2e-4, 0.2);
   std::printf("3-disk grain: v = %.8f, root = %.8f, rel %.2e, phi %.6f, Re %.2f\n", s.v, s.u_root,
               s.v / s.u_root - 1, s.phi_min, 1e-3 * kRhoF * s.phi_min * s.v / 1e-2);
+  EXPECT_NEAR(s.v, s.u_root, 1e-4 * s.u_root);
+}
+
+// The coupling of an immersed deck (coupling_params, what ImmersedFluid builds its Coupler
+// with) settles a disk at the law's speed for the deck's fluid: density and viscosity reach
+// the drag (the law takes 1000 kg/m^3 and 0.01 Pa s as written here, not from the code).
+TEST(CouplingSettling, DeckFluidReachesTheDrag) {
+  const Deck deck = load_deck(TALUS_SOURCE_DIR "/tests/decks_ok/tiny_immersed.yaml",
+                              {"fluid/density=1000", "fluid/viscosity=0.01"});
+  const Settled s = settle(1, coupling_params(deck), 0.01, 2e-4, 0.2);
   EXPECT_NEAR(s.v, s.u_root, 1e-4 * s.u_root);
 }
 
