@@ -62,7 +62,7 @@ add_test(NAME deck_locale_de
 set_tests_properties(deck_locale_de PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV}" TIMEOUT 300)
 add_test(NAME deck_special_files
          COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/special_files.sh $<TARGET_FILE:talus> ${CMAKE_CURRENT_BINARY_DIR}/out/special_files
-                 ${TALUS_DECKS_DIR}/good/tiny_run.yaml)
+                 ${TALUS_DECKS_DIR}/good/tiny_run.yaml $<TARGET_FILE:errno_shim>)
 set_tests_properties(deck_special_files PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV}" TIMEOUT 120)
 
 # 2. Good decks pass (bom_crlf: minimal.yaml with a byte-order mark and CRLF line ends).

@@ -1,9 +1,10 @@
 #!/bin/bash
 # Files that are not decks, or nested deeper than any deck, get exit 2 and a message naming
-# the file and the reason, within 20 s each (a FIFO and /dev/zero were read without end); and a deck and an output folder
-# whose paths have spaces run. special_files.sh TALUS OUT GOOD_DECK
+# the file and the reason, within 20 s each (a FIFO and /dev/zero were read without end);
+# and a deck and an output folder whose paths have spaces run.
+#   special_files.sh TALUS OUT GOOD_DECK ERRNO_SHIM
 set -u
-talus=$1 out=$2 good=$3
+talus=$1 out=$2 good=$3 shim=$4
 rm -rf "$out" && mkdir -p "$out"
 fails=0
 expect() {  # expect FILE MESSAGE-REGEX
@@ -40,13 +41,11 @@ open(out + "/deep_flow.yaml", "w").write("talus:\n  run:\n    seed: " + "   [\n"
 PY
 expect "$out/deep_block.yaml" "key 'fluid/belos/k0': not a parameter of Belos GMRES"
 expect "$out/deep_flow.yaml" "not a valid YAML deck: error: Parser failure at line 4 column 4 of parseYamlStream"
-# Unreadable: as root the mode does not stop reading, so only where it does.
+# Unreadable: mode 000, and the errno shim refusing the read with EACCES (root reads a
+# mode-000 file; the shim stops every user).
 printf 'talus:\n  run:\n    seed: 1\n' > "$out/unreadable.yaml" && chmod 000 "$out/unreadable.yaml"
-if ! cat "$out/unreadable.yaml" > /dev/null 2>&1; then
+LD_PRELOAD=$shim TALUS_SHIM_DIR="$out/unreadable.yaml" TALUS_SHIM_ERRNO=13 TALUS_SHIM_READS=1 \
   expect "$out/unreadable.yaml" "cannot open the file \(Permission denied\)"
-else
-  echo "unreadable: this user reads a mode-000 file (root); covered by the directory case"
-fi
 mkdir -p "$out/a deck dir"
 cp "$good" "$out/a deck dir/my deck.yaml"
 if "$talus" run "$out/a deck dir/my deck.yaml" --out "$out/out dir/run 1" --quiet && [ -s "$out/out dir/run 1/summary.json" ]; then

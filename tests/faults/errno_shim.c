@@ -1,7 +1,8 @@
 /* LD_PRELOAD shim for an output folder that cannot be written, without mount rights or a
  * non-root user: under $TALUS_SHIM_DIR every open for writing, file creation, mkdir, rename
  * and unlink fails with errno $TALUS_SHIM_ERRNO (30 EROFS: a read-only file system; 13
- * EACCES: permission denied, which root would otherwise bypass). Reads pass. */
+ * EACCES: permission denied, which root would otherwise bypass). Reads pass unless
+ * $TALUS_SHIM_READS is 1. */
 #define _GNU_SOURCE
 #include <dlfcn.h>
 #include <errno.h>
@@ -30,8 +31,10 @@ static int refused(const char* path) {
   return strncmp(path, dir, strlen(dir)) == 0 ? atoi(err) : 0;
 }
 
-static int writing(int flags) { return (flags & (O_WRONLY | O_RDWR | O_CREAT | O_TRUNC)) != 0; }
-static int writing_mode(const char* mode) { return strpbrk(mode, "wa+") != NULL; }
+/* $TALUS_SHIM_READS=1: reads are refused too (an unreadable file, for root as well). */
+static int reads_refused(void) { return getenv("TALUS_SHIM_READS") && atoi(getenv("TALUS_SHIM_READS")); }
+static int writing(int flags) { return reads_refused() || (flags & (O_WRONLY | O_RDWR | O_CREAT | O_TRUNC)) != 0; }
+static int writing_mode(const char* mode) { return reads_refused() || strpbrk(mode, "wa+") != NULL; }
 
 typedef int (*open_f)(const char*, int, ...);
 typedef int (*openat_f)(int, const char*, int, ...);
