@@ -25,6 +25,8 @@ mkdir "$out/dir.yaml"
 expect "$out/dir.yaml" "cannot open the file \(a directory, not a deck\)"
 truncate -s 5M "$out/huge.yaml"
 expect "$out/huge.yaml" "5242880 bytes, more than a deck can be \(the limit is 4 MiB\)"
+truncate -s 1G "$out/one_gb.yaml"  # sparse: refused from its size, before a byte is read
+expect "$out/one_gb.yaml" "1073741824 bytes, more than a deck can be \(the limit is 4 MiB\)"
 { printf "talus:\n  run:\n    title: '"; head -c 1000000 /dev/zero | tr '\0' a; printf "'\n"; } > "$out/long_line.yaml"
 expect "$out/long_line.yaml" "line 3: longer than 10000 characters: no deck value needs that"
 # Deep nesting: 1,400 block levels under a free-form sublist (fluid/belos, handed to Belos)
