@@ -19,6 +19,7 @@ import json
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -103,7 +104,7 @@ def sync_tree(src_root, dst_root):
                 if fh.read() == data:
                     continue
         os.makedirs(os.path.dirname(d), exist_ok=True)
-        shutil.copy2(s, d)
+        shutil.copy(s, d)  # a new time stamp: newer than objects built from a mutated copy
 
 
 def check_edits(tree, muts):
@@ -184,6 +185,8 @@ def run_until_caught(build, tests, jobs, want, logfile, env):
 
 
 def main():
+    # SIGTERM unwinds like an exception, so that the mutated file is restored (finally).
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit("[mutants] terminated"))
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--work", default=os.path.join(tempfile.gettempdir(), "talus-mutants"))
     ap.add_argument("--only", nargs="*", default=None, help="mutation names")
