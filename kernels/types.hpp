@@ -49,8 +49,13 @@ template <class S> struct Described {
   template <class F> void for_each_field(F&& f) const { S::fields(f, static_cast<const S&>(*this)); }
 };
 
-// Body flags (bit field).
-enum BodyFlag : int { kFixed = 1, kRotationFrozen = 2 };
+// Body flags (bit field). A sleeping body (nscd/sleep_speed, kernels/grains/sleep.hpp) is
+// static like a fixed one until woken; kWoke marks one woken at the end of the last step
+// (the next solve colours afresh). Bits from kRestShift count the steps a body has been
+// slow, so the checkpoint carries the whole sleep state in `flags`.
+enum BodyFlag : int { kFixed = 1, kRotationFrozen = 2, kAsleep = 4, kWoke = 8 };
+inline constexpr int kStatic = kFixed | kAsleep;  // not moved by the contact solve
+inline constexpr int kRestShift = 8;
 
 // Rigid bodies: grains (clusters of disks). Walls are segments, not bodies.
 template <bool Host = false>

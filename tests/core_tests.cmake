@@ -86,6 +86,16 @@ talus_script_test(determinism_threads_bands determinism.cmake DEFS DECK=${TALUS_
 talus_script_test(restart_equals_uninterrupted_bands restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
                   "SETS=nscd/band_height=0.002" LABELS regression)
 
+# Sleeping bodies (nscd/sleep_speed): the sleep and wake decisions, the held contacts and
+# the re-solves after a wake are per body and in key order, and all travel in the
+# checkpoint (the flags' rest counters, held_key/held_force; the late stop, at 90 % of the
+# steps, falls in the deposit, where most bodies sleep). On the tiny column about 290
+# bodies fall asleep, 240 wake and 160 sub-steps are solved again.
+talus_script_test(determinism_threads_sleep determinism.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
+                  "SETS=nscd/sleep_speed=0.01" LABELS physics regression)
+talus_script_test(restart_equals_uninterrupted_sleep restart.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
+                  "SETS=nscd/sleep_speed=0.01" LABELS regression)
+
 # Runout grows with H0/L0 (two tiny columns).
 talus_script_test(runout_grows_with_aspect_ratio runout_trend.cmake DEFS DECK=${TALUS_DECKS_OK}/tiny_column.yaml
                   LABELS physics)

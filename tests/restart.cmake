@@ -20,6 +20,7 @@ set(hashes state_hash)
 list(APPEND hashes nscd.total_iterations nscd.mean_iterations nscd.max_iterations_seen nscd.max_penetration
      nscd.max_contacts nscd.splits nscd.unconverged_steps nscd.cycles nscd.projected_contacts
      nscd.worst_unconverged_error nscd.max_overlap removal.grains removal.mass removal.energy
+     nscd.slept nscd.woke nscd.sleep_resolves nscd.most_asleep
      # A resumed run builds what the uninterrupted one did (no second engine, mesh or solver).
      model.grain_engines model.meshes model.fluid_solvers model.couplers)
 if(FLUID)

@@ -220,7 +220,7 @@ struct Colouring {
     auto oc = prev_colour_;
     auto st = inc.start, li = inc.list;
     auto flags = b.flags;
-    auto movable = [&](int body) { return body >= 0 && !(flags(body) & kFixed); };
+    auto movable = [&](int body) { return body >= 0 && !(flags(body) & kStatic); };
     auto above = [&](unsigned long long pj, long long kj, unsigned long long pk, long long kk) {
       return pj > pk || (pj == pk && kj > kk);  // keys are sorted: the index order of run()
     };
@@ -322,7 +322,7 @@ struct Colouring {
       bool taken = false;
       for (int side = 0; side < 2 && !taken; ++side) {
         const int bd = c.body(k, side);
-        if (bd < 0 || (b.flags(bd) & kFixed)) continue;
+        if (bd < 0 || (b.flags(bd) & kStatic)) continue;
         for (int e = inc.start(bd); e < inc.start(bd + 1) && !taken; ++e) {
           const int j = inc.list(e);
           taken = j != k && c.colour(j) == pick &&
@@ -357,7 +357,7 @@ struct Colouring {
     auto flags = b.flags;
     auto st = inc.start, li = inc.list;
     auto col = c.colour;
-    auto movable = KOKKOS_LAMBDA(int body) { return body >= 0 && !(flags(body) & kFixed); };
+    auto movable = KOKKOS_LAMBDA(int body) { return body >= 0 && !(flags(body) & kStatic); };
     auto degree = KOKKOS_LAMBDA(int k) {
       int deg = 0;
       if (col(k) >= 0) return 0;

@@ -50,6 +50,9 @@ struct Detector {
   int_v row_start;  // exclusive scan of row_count, size n+1
   BinOp2D op;
   Kokkos::View<int*, device_t> perm, bin_offsets, bin_count;
+  // Pairs of two bodies with one of these flags are not contacts (nor is a wall with one):
+  // fixed and sleeping bodies; the neighbour list's candidate search keeps the sleepers'.
+  int static_mask = kStatic;
 
   // Finds all contacts with gap < alert into `c` (resized as needed).
   void run(const Bodies& b, const Disks& d, const Segments& s, const Materials& m, double alert,
@@ -93,9 +96,9 @@ template <class Visit>
 KOKKOS_INLINE_FUNCTION void visit_partners(int i, const BinOp2D& op, const int_v& perm,
                                            const int_v& bin_offsets, const int_v& bin_count,
                                            const Disks& d, const Segments& s, const int_v& flags,
-                                           double alert, Visit&& visit) {
+                                           int mask, double alert, Visit&& visit) {
   const int bi = d.body(i);
-  const bool fixed_i = flags(bi) & kFixed;
+  const bool fixed_i = flags(bi) & mask;
   const int cx = op.cell_x(d.x(i, 0)), cy = op.cell_y(d.x(i, 1));
   for (int gx = cx - 1; gx <= cx + 1; ++gx) {
     if (gx < 0 || gx >= op.nx) continue;
@@ -106,7 +109,7 @@ KOKKOS_INLINE_FUNCTION void visit_partners(int i, const BinOp2D& op, const int_v
         const int j = perm(k);
         if (j <= i) continue;
         const int bj = d.body(j);
-        if (bj == bi || (fixed_i && (flags(bj) & kFixed))) continue;
+        if (bj == bi || (fixed_i && (flags(bj) & mask))) continue;
         disk_pair(i, j, d, alert, visit);
       }
     }
@@ -229,9 +232,10 @@ inline void Detector::run(const Bodies& b, const Disks& d, const Segments& s, co
   auto op_ = op;
   auto perm_ = perm, off_ = bin_offsets, cnt_ = bin_count, rc = row_count, rs = row_start;
   auto flags = b.flags;
+  const int mask = static_mask;
   Kokkos::parallel_for("Detect::count", range_t(0, d.n), KOKKOS_LAMBDA(int i) {
     int n = 0;
-    visit_partners(i, op_, perm_, off_, cnt_, d, s, flags, alert,
+    visit_partners(i, op_, perm_, off_, cnt_, d, s, flags, mask, alert,
                    [&](int, double, double, double, double, double) { ++n; });
     rc(i) = n;
   });
@@ -246,7 +250,7 @@ inline void Detector::run(const Bodies& b, const Disks& d, const Segments& s, co
   auto gap_ = c.gap, mu_ = c.mu;
   Kokkos::parallel_for("Detect::fill", range_t(0, d.n), KOKKOS_LAMBDA(int i) {
     int slot = rs(i);
-    visit_partners(i, op_, perm_, off_, cnt_, d, s, flags, alert,
+    visit_partners(i, op_, perm_, off_, cnt_, d, s, flags, mask, alert,
                    [&](int col, double g, double nx, double ny, double px, double py) {
                      write(slot++, i, col, g, nx, ny, px, py);
                    });

@@ -48,7 +48,7 @@ inline void free_velocity(const Bodies& b, double gx, double gy, double dt) {
   auto im = b.inv_mass, ii = b.inv_inertia;
   auto flags = b.flags;
   Kokkos::parallel_for("Integrate::free_velocity", range_t(0, b.n), KOKKOS_LAMBDA(int k) {
-    if (flags(k) & kFixed) {
+    if (flags(k) & kStatic) {
       vf(k, 0) = vf(k, 1) = vf(k, 2) = 0.0;
       return;
     }

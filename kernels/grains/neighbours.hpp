@@ -10,6 +10,7 @@ namespace talus {
 
 class NeighbourList {
  public:
+  NeighbourList() { full_.static_mask = kFixed; }
   // Contacts with gap < alert into `c`; skin > 0 (a length, like alert).
   void run(const Bodies& b, const Disks& d, const Segments& s, const Materials& m, double alert,
            double skin, Contacts& c);
@@ -70,6 +71,8 @@ inline void NeighbourList::run(const Bodies& b, const Disks& d, const Segments& 
   reserve_contacts(c, cand_.n);
   const ContactWriter write(b, d, s, m, c);
   auto ckey = cand_.key;
+  auto dbody = d.body;
+  auto flags = b.flags;
   const long long stride = d.n + s.n;
   const int nd = d.n;
   int total = 0;
@@ -82,8 +85,14 @@ inline void NeighbourList::run(const Bodies& b, const Disks& d, const Segments& 
           if (final) write(acc, i, col, g, nx, ny, px, py);
           ++acc;
         };
-        if (col < nd) disk_pair(i, col, d, alert, visit);
-        else disk_segment(i, col - nd, d, s, alert, visit);
+        // Sleepers stay candidates (no rebuild when one wakes) but are no contacts with
+        // other static bodies or walls.
+        const bool static_i = flags(dbody(i)) & kStatic;
+        if (col < nd) {
+          if (!(static_i && (flags(dbody(col)) & kStatic))) disk_pair(i, col, d, alert, visit);
+        } else if (!static_i) {
+          disk_segment(i, col - nd, d, s, alert, visit);
+        }
       },
       total);
   c.n = total;

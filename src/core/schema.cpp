@@ -85,6 +85,16 @@ void grain_schema(Schema& s) {
             "wandering on a plateau, which no further iteration helps; the step is then split, or accepted and "
             "counted in nscd.plateaus)",
             0, 1000000);
+  s.num("nscd/sleep_speed", 0.0,
+        "sleeping bodies: a body whose every point is slower than this times sqrt(|g| d) (d: the smallest "
+        "disk's diameter) for nscd/sleep_steps steps in a row, pressed by a contact, after a converged solve, "
+        "is static (out of the contact problem, its contacts held) until an awake partner moves faster than "
+        "twice this or presses it harder than before (the sub-step is then solved again with it awake), or a "
+        "wall, the friction or gravity changes (0: off; the column's preparation never sleeps; "
+        "docs/numerics.md)",
+        0.0, 1.0);
+  s.integer("nscd/sleep_steps", 50, "sleeping bodies: steps in a row below nscd/sleep_speed before a body sleeps",
+            1, 1000000);
   s.flag("nscd/fused_sweep", false,
          "Gauss-Seidel without active set, on more than one host thread: run the iterations between two checks "
          "in one launch (one team, a barrier between colours) instead of one launch per colour; same result; "

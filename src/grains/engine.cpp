@@ -88,6 +88,7 @@ void Engine::build(const std::vector<BodySpec>& specs, const std::vector<Segment
   contacts = Contacts();
   neighbours_.invalidate();
   warm.n = 0;
+  held = HeldContacts();
   seeded_ = false;
   nscd_.keep_colours = false;  // other bodies: no colouring derived from the last
   refresh_disks(bodies, disks);
@@ -95,6 +96,7 @@ void Engine::build(const std::vector<BodySpec>& specs, const std::vector<Segment
 
 // Materials: 0 grain, 1 wall; the pair table is indexed by m_i * n + m_j.
 void Engine::set_friction(double mu_grain, double mu_wall) {
+  wake_all();
   auto mu = Kokkos::create_mirror_view(materials.mu);
   mu(0) = mu_grain;
   mu(1) = mu(2) = mu(3) = mu_wall;
@@ -102,6 +104,7 @@ void Engine::set_friction(double mu_grain, double mu_wall) {
 }
 
 void Engine::set_rotation_frozen(bool frozen) {
+  wake_all();
   auto flags = bodies.flags;
   auto ii = bodies.inv_inertia, I = bodies.inertia;
   auto v = bodies.v;
@@ -125,6 +128,7 @@ void Engine::set_rotation_frozen(bool frozen) {
 }
 
 void Engine::set_segment_active(int k, bool active) {
+  wake_all();
   auto sub = Kokkos::subview(segments.active, k);
   Kokkos::deep_copy(sub, active ? 1 : 0);
 }
@@ -153,6 +157,12 @@ int Engine::warm_start(double dt) {
 }
 
 void Engine::scale_warm_start(double f) {
+  wake_all();
+  auto hf = held.force;
+  Kokkos::parallel_for("Engine::scale_held", range_t(0, held.n), KOKKOS_LAMBDA(int k) {
+    hf(k, 0) *= f;
+    hf(k, 1) *= f;
+  });
   auto R = warm.impulse;
   Kokkos::parallel_for("Engine::scale_warm_start", range_t(0, warm.n), KOKKOS_LAMBDA(int k) {
     R(k, 0) *= f;
@@ -232,11 +242,13 @@ void Engine::substep(double dt, int level, StepStats& st) {
   // The same contact keys as the last solve (sorted rows): the incidence lists and the
   // colours depend on nothing else, so the solver keeps them.
   const int persisting = warm_start(dt);
-  nscd_.same_topology = !seeded_ && persisting == contacts.n && warm.n == contacts.n;
-  nscd_.keep_colours = !seeded_ && warm.n > 0;  // no warm start across a rebuild: colour afresh too
+  const bool sleeping = settings.sleep_speed > 0;
+  const bool woken = sleeping && sleep_warm_start(dt);
+  nscd_.same_topology = !seeded_ && !woken && persisting == contacts.n && warm.n == contacts.n;
+  nscd_.keep_colours = !seeded_ && !woken && warm.n > 0;  // no warm start across a rebuild: colour afresh too
   seeded_ = false;
   const bool may_split = level < settings.max_splits;
-  if (may_split) {
+  if (may_split || sleeping) {
     if (int(v_start_.extent(0)) != bodies.n) v_start_ = vec3_v("Engine::v_start", bodies.n);
     Kokkos::deep_copy(v_start_, bodies.v);
   }
@@ -256,6 +268,17 @@ void Engine::substep(double dt, int level, StepStats& st) {
   if (!export_path.empty()) {
     write_fclib(export_path, *this, dt);
     export_path.clear();
+  }
+  const int woke = sleeping ? wake_pushed(dt) : 0;
+  st.woke += woke;
+  if (woke > 0) {
+    // Solved again with them awake, from the sub-step's start.
+    Kokkos::deep_copy(bodies.v, v_start_);
+    ++st.resolves;
+    sum_disk_forces(bodies, disks);
+    free_velocity(bodies, settings.gx, settings.gy, dt);
+    substep(dt, level, st);
+    return;
   }
   if (!st.nscd.converged && may_split) {
     // Nothing moved yet: back to the sub-step's start velocity, then two halves.
@@ -283,6 +306,7 @@ void Engine::substep(double dt, int level, StepStats& st) {
   refresh_disks(bodies, disks);
   Kokkos::fence();
   timers.integrate += clock.seconds();
+  if (sleeping) hold_static_contacts();
   // Keep this step's impulses for the next warm start.
   if (int(warm.key.extent(0)) < contacts.n) {
     warm.key = key_v("Engine::old_key", contacts.capacity);
@@ -313,6 +337,7 @@ StepStats Engine::step(double dt) {
     }
     substep(h, 0, st);
   }
+  if (settings.sleep_speed > 0) sleep_at_step_end(st);
   return st;
 }
 

@@ -6,6 +6,7 @@
 
 #include "kernels/grains/neighbours.hpp"
 #include "kernels/grains/nscd.hpp"
+#include "kernels/grains/sleep.hpp"
 #include "kernels/types.hpp"
 
 namespace talus {
@@ -56,6 +57,8 @@ struct EngineSettings {
   int max_substeps = 64;
   double mu_grain = 0.9, mu_wall = 0.3;
   double damping = 0;  // viscous damping of body velocities (1/s): sample preparation only
+  double sleep_speed = 0;  // bodies slower than this x sqrt(|g| d_min) for sleep_steps steps sleep (0: off)
+  int sleep_steps = 50;
 };
 
 struct StepStats {
@@ -70,6 +73,9 @@ struct StepStats {
   double worst_error = 0;    // their largest error (m)
   int most_held = 0;         // the most bodies that held one of them (change >= tol)
   double max_overlap = 0;    // largest overlap measured from the positions at detection (m)
+  int slept = 0, woke = 0;   // bodies that fell asleep and woke in this step (sleep_speed)
+  int asleep = 0;            // bodies asleep at its end
+  int resolves = 0;          // sub-steps solved again with the sleepers they pushed awake
 };
 
 class Engine {
@@ -80,6 +86,7 @@ class Engine {
   void set_rotation_frozen(bool frozen);  // all movable bodies
   void set_segment_active(int k, bool active);
   void set_friction(double mu_grain, double mu_wall);  // grain-grain, grain-wall
+  int wake_all();  // every sleeping body awake (kernels/grains/sleep.hpp); returns how many
   // With the overlap projection on: contacts deeper than its allowance at the present
   // positions pushed back to it before any step (a column released from a sample made
   // without it). Returns the contacts that were deeper; before/after: the largest overlap
@@ -141,6 +148,7 @@ class Engine {
     int n = 0;
     double dt = 0;
   } warm;
+  HeldContacts held;  // contacts between two sleeping (or fixed) bodies, out of the solve (part of the checkpoint)
 
  private:
   void substep(double dt, int level, StepStats& st);
@@ -152,6 +160,14 @@ class Engine {
   Nscd nscd_;
   bool seeded_ = false;  // the warm start came from seed_warm_start: colour and list afresh
   vec3_v v_start_;  // velocities at the start of a sub-step, for a split
+  // Sleeping bodies (src/grains/engine_sleep.cpp, kernels/grains/sleep.hpp).
+  bool sleep_warm_start(double dt);  // the held contacts' forces in; whether a body woke since the last solve
+  int wake_pushed(double dt);        // after a solve: the sleepers woken (the sub-step is then solved again)
+  void hold_static_contacts();       // before the warm start is overwritten
+  void sleep_at_step_end(StepStats& st);
+  double sleep_speed() const;        // m/s
+  int_v sleep_next_;   // scratch of the wake pass
+  real_v sleep_prev_;  // each contact's normal impulse before the solve (-1: new)
 };
 
 }  // namespace talus

@@ -22,6 +22,11 @@ void save_engine_state(h5::File& f, const Engine& e) {
   h5::write_state(f, e.bodies, e.disks, e.segments);
   f.write_view("warm_key", e.warm.key, e.warm.n);
   f.write_view("warm_impulse", e.warm.impulse, e.warm.n);
+  if (e.held.n > 0) {  // sleeping bodies' contacts (nscd/sleep_speed)
+    f.attr("held_n", double(e.held.n));
+    f.write_view("held_key", e.held.key, e.held.n);
+    f.write_view("held_force", e.held.force, e.held.n);
+  }
   const auto& col = e.colouring();
   f.attr("colour_n", double(col.prev_n_));
   f.attr("colour_fresh", double(col.fresh_colours_));
@@ -36,6 +41,12 @@ void load_engine_state(h5::File& f, Engine& e) {
   e.warm.dt = f.attr_num("warm_dt");
   e.warm.key = f.read_view<key_v>("warm_key", "Engine::old_key");
   e.warm.impulse = f.read_view<vec2_v>("warm_impulse", "Engine::old_impulse");
+  e.held = HeldContacts();
+  if (f.exists("held_key")) {
+    e.held.n = int(f.attr_num("held_n"));
+    e.held.key = f.read_view<key_v>("held_key", "Sleep::held_key");
+    e.held.force = f.read_view<vec2_v>("held_force", "Sleep::held_force");
+  }
   auto& col = e.colouring();
   col.prev_n_ = 0;  // checkpoints written before incremental colours: colour afresh
   col.prev_fresh_ = false;  // nor the bodies that Colouring::refresh needs

@@ -65,6 +65,8 @@ EngineSettings engine_settings(const Deck& deck) {
   s.projection_sweeps = deck.integer("nscd/projection_sweeps");
   s.substep_fraction = deck.num("nscd/substep_fraction");
   s.max_substeps = deck.integer("nscd/max_substeps");
+  s.sleep_speed = deck.num("nscd/sleep_speed");
+  s.sleep_steps = deck.integer("nscd/sleep_steps");
   s.mu_grain = deck.num("physics/friction_grain");
   s.mu_wall = deck.num("physics/friction_wall");
   return s;
@@ -300,6 +302,10 @@ void Simulation::grain_step() {
   unconverged_steps += last.unconverged;
   cycles += last.cycles;
   plateaus += last.plateaus;
+  slept += last.slept;
+  woke += last.woke;
+  resolves += last.resolves;
+  most_asleep = std::max(most_asleep, long(last.asleep));
   projected += last.projected;
   worst_error = std::max(worst_error, last.worst_error);
   most_held = std::max(most_held, long(last.most_held));

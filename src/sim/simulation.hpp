@@ -78,6 +78,9 @@ class Simulation {
   long unconverged_steps = 0;  // sub-steps accepted at the cap
   long cycles = 0;             // solves stopped in a cycle
   long plateaus = 0;           // solves stopped on a plateau
+  long slept = 0, woke = 0;    // bodies fallen asleep and woken (nscd/sleep_speed)
+  long resolves = 0;           // sub-steps solved again with the sleepers they woke
+  long most_asleep = 0;        // the most bodies asleep at the end of a step
   long projected = 0;          // contacts pushed back by nscd/overlap_projection
   double worst_error = 0;      // their largest error (m)
   long most_held = 0;          // the most bodies whose change held one of them above tol
@@ -116,6 +119,10 @@ class Simulation {
     f("unconverged_steps", "nscd.unconverged_steps", unconverged_steps, false);
     f("cycles", "nscd.cycles", cycles, true);
     f("plateaus", "nscd.plateaus", plateaus, true);
+    f("slept", "nscd.slept", slept, true);
+    f("woke", "nscd.woke", woke, true);
+    f("resolves", "nscd.sleep_resolves", resolves, true);
+    f("most_asleep", "nscd.most_asleep", most_asleep, true);
     f("projected", "nscd.projected_contacts", projected, true);
     f("worst_error", "nscd.worst_unconverged_error", worst_error, false);
     f("most_held", "nscd.unconverged_most_bodies", most_held, true);

@@ -1,5 +1,5 @@
 talus_gtest(grains_unit SOURCES test_kernels.cpp test_deck.cpp test_nscd_options.cpp LABELS unit)
-talus_gtest(grains_physics SOURCES test_physics.cpp test_fclib.cpp LABELS physics)
+talus_gtest(grains_physics SOURCES test_physics.cpp test_fclib.cpp test_sleep.cpp LABELS physics)
 # The physics tests again with each option bundle of the Gauss-Seidel solver
 # (tests/grains/helpers.hpp: apply_variant); label slow: minutes each on 2 cores.
 foreach(variant legacy overrelaxed active_set checked fast nesterov tail)

@@ -129,6 +129,7 @@ void use_preparation_settings(ColumnRun& run) {
   else if (f > 0) es.alert = std::max(es.alert, 2.5 * f);
   if (tp > 0) es.tol = tp;
   es.damping = deck.num("column/preparation_damping");
+  es.sleep_speed = 0;  // the sample does not depend on the collapse's sleep settings (its key lacks them)
   if (deck.text("column/preparation_solver") == "legacy") {
     // Measured: every option of the fast-flow solver, each alone, loosened the oriented
     // sample (porosity 0.199 -> 0.205-0.213) and let its brick wall fall (docs/validation.md).
