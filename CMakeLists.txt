@@ -67,7 +67,7 @@ target_compile_options(talus PRIVATE ${TALUS_WARNINGS})
 # An installed talus finds Trilinos, HDF5 and gmsh where it was linked against them.
 set_target_properties(talus PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)
 install(TARGETS talus)
-install(FILES tools/talus_plot.py tools/talus_read.py DESTINATION share/talus)
+install(FILES tools/talus_plot.py tools/talus_plot_grains.py tools/talus_read.py DESTINATION share/talus)
 
 enable_testing()
 add_subdirectory(tests)
