@@ -14,9 +14,10 @@
 //   reaches as far into the pile as without sleeping):
 //   * an awake partner's point faster than 2 `speed` (twice, so that a grain resting on
 //     sleepers at the threshold does not wake them every step);
-//   * a contact's normal impulse above the one it had (from the last solve or held) by
-//     more than the sleeper's weight over the sub-step and a quarter, or a new contact
-//     pressing harder than that weight: an impact, a load that grows;
+//   * a contact's normal impulse away from the one it had (from the last solve or held) by
+//     more than the sleeper's weight over the sub-step and a quarter of it, or a new contact
+//     pressing harder than that weight: an impact, a load that grows, or a support that
+//     goes (a partner creeping away slower than the speed would leave it hanging);
 //   * any change of the contact problem (Engine::wake_all: a gate, friction, gravity).
 // Each pass decides from the state, then applies, so no body reads a flag another one is
 // changing: the same on any thread count.
@@ -95,7 +96,7 @@ inline int wake_pushed(const Bodies& b, const Contacts& c, const Incidence& inc,
     const double w = mass(k) * weight;
     for (int e = st(k); e < st(k + 1); ++e) {
       const int j = li(e), o = cb(j, 0) == k ? cb(j, 1) : cb(j, 0);
-      const bool pushed = p(j) >= 0 ? R(j, 0) - p(j) > w + 0.25 * p(j) : R(j, 0) > w;
+      const bool pushed = p(j) >= 0 ? Kokkos::Experimental::fabs(R(j, 0) - p(j)) > w + 0.25 * p(j) : R(j, 0) > w;
       if (pushed || (o >= 0 && !(flags(o) & kStatic) && point_speed(v, reach, o) > 2 * speed)) {
         nx(k) = 1;
         return;

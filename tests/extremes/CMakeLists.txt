@@ -50,6 +50,18 @@ talus_extreme(friction_ten ${CMAKE_SOURCE_DIR}/tests/decks_ok/wide_column.yaml S
 talus_extreme(time_step_10x ${CMAKE_SOURCE_DIR}/tests/decks_ok/wide_column.yaml SETS nscd/dt=2e-3 column/preparation_dt=2e-4
               CHECKS collapse.runout:0.574:1.529 collapse.Hf_over_H0:0.938:1.067 collapse.at_rest:1:1
               SERIES substeps:2:64)
+# Sleeping bodies (nscd/sleep_speed) on the wide column: at 0.01 sqrt(g d) nearly every grain
+# sleeps at some time (354-401 of 400), and the collapse stays inside the default's seed band
+# (as time_step_10x; over seeds 1-8 runout 1.12 +- 0.24, max 1.49, and Hf/H0 1.003 +- 0.021,
+# against 1.05 +- 0.16 and the same Hf/H0). At the range's top (1 sqrt(g d), 0.2 m/s here)
+# grains freeze in the flow: a shorter runout than without sleeping on the same sample (8 of
+# 8 seeds, 0.45 +- 0.46), nothing else wrong.
+talus_extreme(sleep_wide_column ${CMAKE_SOURCE_DIR}/tests/decks_ok/wide_column.yaml SETS nscd/sleep_speed=0.01
+              CHECKS collapse.runout:0.574:1.529 collapse.Hf_over_H0:0.938:1.067 collapse.at_rest:1:1
+                     nscd.slept:100:1e9 nscd.most_asleep:300:500)
+talus_extreme(sleep_speed_max ${CMAKE_SOURCE_DIR}/tests/decks_ok/wide_column.yaml SETS nscd/sleep_speed=1
+              CHECKS collapse.at_rest:1:1 collapse.Hf_over_H0:0.938:1.067
+              REF_SETS nscd/sleep_speed=0 LESS collapse.runout)
 # nscd/tol 1e-12, capped at 20 iterations: every solve stops at the cap, is split and then
 # accepted and counted; the run goes on (the sample is made at 1e-6).
 talus_extreme(tolerance_1e-12_capped ${XD}/column.yaml
