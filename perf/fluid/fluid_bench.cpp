@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "../../tests/fluid/fluid_cases.hpp"
+#include "scenes/fluid_cases.hpp"
 #include "fluid/fluid_solver.hpp"
 
 using namespace talus::fluid;

@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "scenes/fluid_case.hpp"
-#include "fluid_cases.hpp"
+#include "scenes/fluid_cases.hpp"
 
 using namespace talus::fluid;
 

@@ -7,7 +7,7 @@
 #include <mpi.h>
 
 #include "scenes/fluid_case.hpp"
-#include "fluid_cases.hpp"
+#include "scenes/fluid_cases.hpp"
 
 using namespace talus::fluid;
 

@@ -1,8 +1,8 @@
 #pragma once
-// The fluid validation cases of the tests and perf/fluid are the decks
-// inputs/fluid_<case>.yaml. What a test varies (mesh size, linear solver, Reynolds number,
-// steps, solver tolerances) is set here in code, each with its reason; nothing else
-// differs from the deck.
+// The fluid validation cases of the tests and perf/fluid (beside scenes/fluid_case.*, the
+// cases a deck runs) are the decks inputs/fluid_<case>.yaml. What a test varies (mesh
+// size, linear solver, Reynolds number, steps, solver tolerances) is set here in code, each
+// with its reason; nothing else differs from the deck.
 #include "core/deck.hpp"
 #include "fluid/fluid_config.hpp"
 
