@@ -58,14 +58,15 @@ int run_one(const Campaign& c, const CampaignRun& r, const RunOptions& base, boo
   }
 }
 
-// A run folder made by another deck (the deck file or the overrides edited since): what it
-// holds is not this run's, so it is neither skipped nor resumed.
+// A run folder made by another deck (the deck file or the overrides edited since; keys added
+// to talus since count at their defaults): what it holds is not this run's, so it is
+// neither skipped nor resumed.
 bool deck_changed(const CampaignRun& r, const std::string& dir) {
   std::ifstream f(dir + "/deck.yaml");
   if (!f) return false;
   std::stringstream held;
   held << f.rdbuf();
-  return held.str() != deck_to_yaml(load_deck(r.deck, r.sets));
+  return !deck_changes(held.str(), load_deck(r.deck, r.sets), [](const std::string&) { return false; }).empty();
 }
 
 int run_job(const Campaign& c, const std::vector<int>& job, const RunOptions& base, bool quiet, int group) {

@@ -92,8 +92,14 @@ Deck load_deck_text(const std::string& yaml, const std::string& label,
 
 // The keys whose values differ between a resolved deck held as YAML (a run folder's
 // deck.yaml) and `now`, as "key 'a/b' was X, now Y", leaving out those `allowed` to change.
+// A key the held deck lacks counts at its default (held_again).
 std::vector<std::string> deck_changes(const std::string& held_yaml, const Deck& now,
                                       const std::function<bool(const std::string&)>& allowed);
+// A held resolved deck read again with today's schema: the keys added since it was written
+// take their defaults, which give the behaviour of the talus that wrote it (a new key's
+// default is the old behaviour), so a folder of an older run is neither refused nor
+// rerun for them. The text unchanged if it no longer loads (a key removed since).
+std::string held_again(const std::string& held_yaml);
 
 // The resolved deck as YAML (defaults filled).
 std::string deck_to_yaml(const Deck& d);

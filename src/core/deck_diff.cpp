@@ -31,9 +31,17 @@ std::map<std::string, std::string> leaves(const std::string& yaml) {
 }
 }  // namespace
 
+std::string held_again(const std::string& held_yaml) {
+  try {
+    return deck_to_yaml(load_deck_text(held_yaml, "held"));
+  } catch (const std::exception&) {
+    return held_yaml;
+  }
+}
+
 std::vector<std::string> deck_changes(const std::string& held_yaml, const Deck& now,
                                       const std::function<bool(const std::string&)>& allowed) {
-  const auto was = leaves(held_yaml), is = leaves(deck_to_yaml(now));
+  const auto was = leaves(held_again(held_yaml)), is = leaves(deck_to_yaml(now));
   std::vector<std::string> out;
   auto note = [&](const std::string& key, const std::string& a, const std::string& b) {
     if (!allowed(key)) out.push_back("key '" + key + "' was " + a + ", now " + b);

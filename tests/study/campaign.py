@@ -19,6 +19,7 @@
 import csv
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -220,7 +221,21 @@ def test_stale(talus, mpirun, out):
     again = run(cmd)
     if again.count("skipped (done before)") != 4:
         sys.exit(f"FAIL: the same command again did not skip the 4 runs:\n{again}")
-    print("ok: runs of a changed deck start afresh, then are skipped")
+    # Folders written by an older talus, whose deck.yaml lacks keys added since (at their
+    # defaults they are the old behaviour): skipped as done, not rerun.
+    for r in rows:
+        path = os.path.join(st, r["run"], "deck.yaml")
+        with open(path) as f:
+            lines = f.readlines()
+        kept = [ln for ln in lines if not re.match(r"\s*sleep_(speed|steps):", ln)]
+        if len(kept) != len(lines) - 2:
+            sys.exit(f"FAIL: {path} has no nscd/sleep_* keys to remove")
+        with open(path, "w") as f:
+            f.writelines(kept)
+    older = run(cmd)
+    if older.count("skipped (done before)") != 4:
+        sys.exit(f"FAIL: the runs of an older talus (keys added since absent) were not skipped:\n{older}")
+    print("ok: runs of a changed deck start afresh, then are skipped; an older talus's runs are skipped")
 
 
 def test_sweep(talus, mpirun, out):
