@@ -31,6 +31,7 @@ talus:
       left:
         type: pressure
         pressure: 8.0
+        backflow: 0.0  # a pressure-driven inlet: its inflow is the flow, not a backflow
       right:
         type: pressure
         pressure: 0.0

@@ -5,7 +5,7 @@
 //
 // Momentum (test w), continuity (test q), backward Euler:
 //   (w, rho (v - v^n)/dt + rho [(grad v) u + v div u] - f - phi rho g)
-//   + (grad w, 2 eta phi d(u)) - (P(w), p) + <w, p_bc n>
+//   + (grad w, 2 eta phi d(u)) - (P(w), p) + <w, p_bc n> - <w, beta rho (u.n)_- v>
 //   + sum_K (tau_s u.grad w, r_M) + sum_K (rho tau_c div w, div v + dphi/dt) = 0
 //   (q, div v + dphi/dt) + sum_K (tau_p / rho grad q, r_M) = 0
 // with P(w) = div w (total form, eq. 2) or div(phi w) (phase form) and the strong
@@ -39,6 +39,10 @@ struct AssemblyData {
   Kokkos::View<lo_t*, fdevice_t> bc_cols;
   Kokkos::View<double*, fdevice_t> bc_values;
   Kokkos::View<double*, fdevice_t> traction;  // owned dofs: weak boundary residual
+  // Owned nodes on open boundaries: beta L n (L the node's share of the boundary length,
+  // n the outward normal), zero elsewhere; and the matrix columns of the node's velocity.
+  Kokkos::View<double* [2], fdevice_t> backflow;
+  Kokkos::View<lo_t* [2], fdevice_t> backflow_cols;
   // Overlap dofs: lumped L2 projection Pi_h(r_M) at 3 n, 3 n + 1 (read if orthogonal).
   Kokkos::View<double*, fdevice_t> projection;
 };

@@ -25,6 +25,10 @@ struct KeySpec {
   std::vector<std::string> choices;
   int length = -1;  // Array: required length, -1 for any
   bool optional = false;
+  // The value a run made before this key existed behaved as, when that differs from
+  // `def`: a held deck that lacks the key is read with it (held_again), so a changed
+  // default reruns old runs instead of passing them as current.
+  std::string before;
 };
 
 class Schema {
@@ -92,7 +96,7 @@ Deck load_deck_text(const std::string& yaml, const std::string& label,
 
 // The keys whose values differ between a resolved deck held as YAML (a run folder's
 // deck.yaml) and `now`, as "key 'a/b' was X, now Y", leaving out those `allowed` to change.
-// A key the held deck lacks counts at its default (held_again).
+// A key the held deck lacks counts at its default, or at its `before` value (held_again).
 std::vector<std::string> deck_changes(const std::string& held_yaml, const Deck& now,
                                       const std::function<bool(const std::string&)>& allowed);
 // A held resolved deck read again with today's schema: the keys added since it was written

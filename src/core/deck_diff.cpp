@@ -3,6 +3,8 @@
 
 #include <map>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/deck.hpp"
 
@@ -29,11 +31,38 @@ std::map<std::string, std::string> leaves(const std::string& yaml) {
   flatten(*top, "", out);  // the top list is the deck's "talus:" section itself
   return out;
 }
+
+// "path=before" for each key with a `before` value that the held deck lacks, where the
+// key's section is there ("*" segments over the deck's own names).
+void absent_before(const Teuchos::ParameterList& pl, const std::vector<std::string>& seg, size_t i,
+                   const std::string& prefix, const std::string& before,
+                   std::vector<std::string>& out) {
+  if (i + 1 == seg.size()) {
+    if (!pl.isParameter(seg[i])) out.push_back(prefix + seg[i] + "=" + before);
+    return;
+  }
+  if (seg[i] == "*") {
+    for (auto it = pl.begin(); it != pl.end(); ++it)
+      if (pl.entry(it).isList())
+        absent_before(pl.sublist(pl.name(it)), seg, i + 1, prefix + pl.name(it) + "/", before, out);
+  } else if (pl.isSublist(seg[i])) {
+    absent_before(pl.sublist(seg[i]), seg, i + 1, prefix + seg[i] + "/", before, out);
+  }
+}
 }  // namespace
 
 std::string held_again(const std::string& held_yaml) {
   try {
-    return deck_to_yaml(load_deck_text(held_yaml, "held"));
+    std::vector<std::string> older;
+    auto top = Teuchos::getParametersFromYamlString(held_yaml);
+    for (const auto& k : schema().keys()) {
+      if (k.before.empty()) continue;
+      std::vector<std::string> seg;
+      std::stringstream ss(k.path);
+      for (std::string part; std::getline(ss, part, '/');) seg.push_back(part);
+      absent_before(*top, seg, 0, "", k.before, older);
+    }
+    return deck_to_yaml(load_deck_text(held_yaml, "held", older));
   } catch (const std::exception&) {
     return held_yaml;
   }

@@ -83,6 +83,34 @@ void assemble(const AssemblyData& data, const ElementColours& colours, const Ass
           r(i, 1) += tr(i);
           if (!dir(i)) r(i, 0) += tr(i);
         });
+    // Backflow: residual -rho min(v.W, 0) v / phi, W = beta L n; Newton Jacobian
+    // -rho / phi [min(v.W, 0) I + H(-v.W) v W^T] (the min frozen for Picard).
+    auto bf = data.backflow;
+    auto bfc = data.backflow_cols;
+    auto phi = data.porosity;
+    const double rho = k.prm.rho;
+    const bool newton = k.prm.newton;
+    Kokkos::parallel_for(
+        "Assembly::backflow", Kokkos::RangePolicy<fexec_t>(0, bf.extent(0)),
+        KOKKOS_LAMBDA(const int i) {
+          const double W[2] = {bf(i, 0), bf(i, 1)};
+          const double v[2] = {s(kDofs * i, 0), s(kDofs * i + 1, 0)};
+          const double vw = v[0] * W[0] + v[1] * W[1];
+          if (!(vw < 0.0)) return;  // outflow, tangential or off the open boundary
+          const double c0 = rho / phi(i);
+          for (int c = 0; c < 2; ++c) {
+            const lo_t row = kDofs * i + c;
+            r(row, 1) -= c0 * vw * v[c];
+            if (dir(row)) continue;
+            r(row, 0) -= c0 * vw * v[c];
+            if (!with_matrix) continue;
+            double vals[2];
+            for (int d = 0; d < 2; ++d)
+              vals[d] = -c0 * ((c == d ? vw : 0.0) + (newton ? v[c] * W[d] : 0.0));
+            lo_t cols[2] = {bfc(i, 0), bfc(i, 1)};
+            Am.sumIntoValues(row, cols, 2, vals, true, true);
+          }
+        });
     Kokkos::fence();
   }
   if (A) A->endAssembly();

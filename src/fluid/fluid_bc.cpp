@@ -6,6 +6,7 @@
 #include <Teuchos_Time.hpp>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <set>
@@ -26,10 +27,40 @@ void kovasznay_exact(double re, double x, double y, double* vp) {
   vp[2] = -0.5 * std::exp(2 * lam * x);
 }
 
+// The edges of boundary group g with their length and outward unit normal (away from the
+// triangle that holds the edge).
+void FluidSolver::for_each_outward_edge(
+    int g, const std::function<void(long long, long long, double, double, double)>& fn) const {
+  const long long nn = mesh_.num_nodes();
+  std::unordered_map<long long, long long> third;  // edge key -> opposite node
+  auto key = [nn](long long a, long long b) { return std::min(a, b) * nn + std::max(a, b); };
+  std::set<long long> wanted;
+  const auto& ed = mesh_.group_edges[g];
+  for (size_t k = 0; k + 1 < ed.size(); k += 2) wanted.insert(key(ed[k], ed[k + 1]));
+  for (long long t = 0; t < mesh_.num_triangles(); ++t)
+    for (int a = 0; a < 3; ++a) {
+      long long k = key(mesh_.tri[3 * t + a], mesh_.tri[3 * t + (a + 1) % 3]);
+      if (wanted.count(k)) third[k] = mesh_.tri[3 * t + (a + 2) % 3];
+    }
+  for (size_t k = 0; k + 1 < ed.size(); k += 2) {
+    const long long a = ed[k], b = ed[k + 1], c = third.at(key(a, b));
+    const double tx = mesh_.x[2 * b] - mesh_.x[2 * a], ty = mesh_.x[2 * b + 1] - mesh_.x[2 * a + 1];
+    const double len = std::hypot(tx, ty);
+    double nx = ty / len, ny = -tx / len;
+    const double cx = mesh_.x[2 * c] - mesh_.x[2 * a], cy = mesh_.x[2 * c + 1] - mesh_.x[2 * a + 1];
+    if (nx * cx + ny * cy > 0) {
+      nx = -nx;
+      ny = -ny;
+    }
+    fn(a, b, len, nx, ny);
+  }
+}
+
 void FluidSolver::setup_boundary_conditions() {
   const long long nn = mesh_.num_nodes();
   std::vector<char> mask(kDofs * nn, 0);
   std::vector<double> value(kDofs * nn, 0.0), traction(kDofs * nn, 0.0);
+  std::vector<double> backflow(2 * nn, 0.0);
   const double re = cfg_.density / cfg_.viscosity;  // Kovasznay: U = L = 1
   has_pressure_level_ = false;
   for (const auto& bc : cfg_.bcs) {
@@ -101,36 +132,20 @@ void FluidSolver::setup_boundary_conditions() {
       }
     }
     if (bc.type == BcType::Pressure || bc.type == BcType::Outflow) has_pressure_level_ = true;
-    if (bc.type == BcType::Pressure && bc.pressure != 0.0) {
-      // <w, p_bc n> on the edges of the group, n the outward normal.
-      std::unordered_map<long long, long long> third;  // edge key -> opposite node
-      auto key = [nn](long long a, long long b) { return std::min(a, b) * nn + std::max(a, b); };
-      std::set<long long> wanted;
-      const auto& ed = mesh_.group_edges[g];
-      for (size_t k = 0; k + 1 < ed.size(); k += 2) wanted.insert(key(ed[k], ed[k + 1]));
-      for (long long t = 0; t < mesh_.num_triangles(); ++t)
-        for (int a = 0; a < 3; ++a) {
-          long long k = key(mesh_.tri[3 * t + a], mesh_.tri[3 * t + (a + 1) % 3]);
-          if (wanted.count(k)) third[k] = mesh_.tri[3 * t + (a + 2) % 3];
-        }
-      for (size_t k = 0; k + 1 < ed.size(); k += 2) {
-        const long long a = ed[k], b = ed[k + 1], c = third.at(key(a, b));
-        const double tx = mesh_.x[2 * b] - mesh_.x[2 * a],
-                     ty = mesh_.x[2 * b + 1] - mesh_.x[2 * a + 1];
-        const double len = std::hypot(tx, ty);
-        double nx = ty / len, ny = -tx / len;
-        const double cx = mesh_.x[2 * c] - mesh_.x[2 * a],
-                     cy = mesh_.x[2 * c + 1] - mesh_.x[2 * a + 1];
-        if (nx * cx + ny * cy > 0) {
-          nx = -nx;
-          ny = -ny;
-        }
+    const bool open = bc.type == BcType::Pressure || bc.type == BcType::Outflow;
+    if ((bc.type == BcType::Pressure && bc.pressure != 0.0) || (open && bc.backflow > 0.0))
+      for_each_outward_edge(g, [&](long long a, long long b, double len, double nx, double ny) {
         for (long long m : {a, b}) {
-          traction[kDofs * m + 0] += bc.pressure * nx * 0.5 * len;
-          traction[kDofs * m + 1] += bc.pressure * ny * 0.5 * len;
+          if (bc.type == BcType::Pressure) {  // <w, p_bc n>
+            traction[kDofs * m + 0] += bc.pressure * nx * 0.5 * len;
+            traction[kDofs * m + 1] += bc.pressure * ny * 0.5 * len;
+          }
+          if (open) {  // lumped <w, beta rho (u.n)_- v>: the node's share of the edge
+            backflow[2 * m + 0] += bc.backflow * nx * 0.5 * len;
+            backflow[2 * m + 1] += bc.backflow * ny * 0.5 * len;
+          }
         }
-      }
-    }
+      });
   }
   // Pressure level: pin the node nearest pin_point (one identity row, no dense row).
   const bool pin = cfg_.pin_mode == "on" || (cfg_.pin_mode == "auto" && !has_pressure_level_);
@@ -176,6 +191,20 @@ void FluidSolver::setup_boundary_conditions() {
     }
   Kokkos::deep_copy(tr, htr);
   data_.traction = tr;
+  Kokkos::View<double* [2], fdevice_t> bf("fluid::backflow", nown);
+  Kokkos::View<lo_t* [2], fdevice_t> bfc("fluid::backflow_cols", nown);
+  auto hbf = Kokkos::create_mirror_view(bf);
+  auto hbfc = Kokkos::create_mirror_view(bfc);
+  auto cmap = graph_->getColMap();
+  for (long long i = 0; i < nown; ++i)
+    for (int c = 0; c < 2; ++c) {
+      hbf(i, c) = backflow[2 * (owned_begin_ + i) + c];
+      hbfc(i, c) = cmap->getLocalElement(overlap_map_->getGlobalElement(kDofs * i + c));
+    }
+  Kokkos::deep_copy(bf, hbf);
+  Kokkos::deep_copy(bfc, hbfc);
+  data_.backflow = bf;
+  data_.backflow_cols = bfc;
   Kokkos::View<lo_t*, Kokkos::HostSpace> hd(dofs.data(), dofs.size());
   Kokkos::View<double*, Kokkos::HostSpace> hv(vals.data(), vals.size());
   data_.bc_dofs = Kokkos::View<lo_t*, fdevice_t>("fluid::bc_dofs", dofs.size());

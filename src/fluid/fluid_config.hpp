@@ -44,6 +44,9 @@ struct BoundaryCondition {
   Profile profile = Profile::Uniform;
   double velocity[2] = {0.0, 0.0};  // uniform value, or the peak of the parabola
   double pressure = 0.0;            // Pressure: normal traction -p n (weak)
+  // Pressure/Outflow: traction beta rho (u.n)_- v where the fluid flows in, so an
+  // inflow brings in no kinetic energy (the backflow instability of open boundaries).
+  double backflow = 1.0;
 };
 
 // Total: eq. (2) of the paper, -grad p. Phase: -phi grad p, i.e. eq. (2) with the

@@ -126,6 +126,11 @@ void fluid_schema(Schema& s) {
          {"uniform", "parabolic", "kovasznay"});
   s.array("fluid/bc/*/velocity", "[0, 0]", "prescribed velocity or parabola peak (m/s)", 2);
   s.num("fluid/bc/*/pressure", 0.0, "prescribed pressure (Pa, type pressure)");
+  s.num("fluid/bc/*/backflow", 1.0,
+        "pressure and outflow: where the fluid flows in, the traction beta rho (u.n)_- v "
+        "(beta >= 1/2 lets no kinetic energy in; 0: none, as runs before this key)",
+        0.0, inf)
+      .before = "0";
 
   s.section("fluid/pressure_pin", "fix the pressure level at one node when no condition does");
   s.text("fluid/pressure_pin/mode", "auto", "auto: pin when no pressure/outflow boundary",
@@ -308,6 +313,7 @@ FluidConfig config_from_deck(const Deck& deck) {
       bc.profile = profile(deck.text(p + "profile"));
       copy2(deck.array(p + "velocity"), bc.velocity);
       bc.pressure = deck.num(p + "pressure");
+      bc.backflow = deck.num(p + "backflow");
       c.bcs.push_back(bc);
     }
   c.pin_mode = deck.text("fluid/pressure_pin/mode");

@@ -44,13 +44,6 @@ Teuchos::RCP<const map_t> dof_map(const std::vector<long long>& nodes,
   return Teuchos::rcp(new map_t(inv, Teuchos::ArrayView<const go_t>(gids), 0, comm));
 }
 
-template <class V, class H>
-V to_device(const std::string& label, const H& host) {
-  V v(label, host.extent(0));
-  Kokkos::deep_copy(v, host);
-  return v;
-}
-
 }  // namespace
 
 void FluidSolver::setup() {

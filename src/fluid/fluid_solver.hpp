@@ -114,12 +114,17 @@ class FluidSolver {
   // Jacobian at the current state applied to a global vector (3 per node), gathered:
   // a check that assembly does not depend on the number of ranks.
   std::vector<double> apply_jacobian(const std::vector<double>& x, bool steady);
+  // The residual at the current state (column 0: Dirichlet rows hold value - prescribed),
+  // gathered: with apply_jacobian, a finite-difference check of the linearisation.
+  std::vector<double> residual(bool steady);
   // One residual-only and one residual+matrix assembly, for benchmarks.
   double time_assembly(bool matrix, int repeats);
 
  private:
   void setup();
   void setup_boundary_conditions();
+  void for_each_outward_edge(
+      int g, const std::function<void(long long, long long, double, double, double)>& fn) const;
   void refresh_porosity_overlap();
   NonlinearStats nonlinear_solve(double inv_dt, bool steady);
   AssemblyParams assembly_params(double inv_dt, double inv_dt_pseudo, bool matrix) const;

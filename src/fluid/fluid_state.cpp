@@ -174,6 +174,12 @@ std::vector<double> FluidSolver::apply_jacobian(const std::vector<double>& x, bo
   return gather_nodal(owned_values(out), kDofs);
 }
 
+std::vector<double> FluidSolver::residual(bool steady) {
+  xo_old_->doImport(*x_old_, *importer_, Tpetra::INSERT);
+  assemble_system(steady ? 0.0 : 1.0 / cfg_.dt, 0.0, false);
+  return gather_nodal(owned_values(*R_), kDofs);
+}
+
 double FluidSolver::time_assembly(bool matrix, int repeats) {
   xo_old_->doImport(*x_old_, *importer_, Tpetra::INSERT);
   MPI_Barrier(comm_);

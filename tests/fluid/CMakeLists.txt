@@ -2,6 +2,7 @@
 talus_gtest(test_fluid_mesh SOURCES test_fluid_mesh.cpp LABELS unit fluid)
 talus_gtest(test_fluid_validation SOURCES test_fluid_validation.cpp LABELS physics fluid RANKS 1 2)
 talus_gtest(test_fluid_cylinder SOURCES test_fluid_cylinder.cpp LABELS physics fluid RANKS 1 2)
+talus_gtest(test_fluid_backflow SOURCES test_fluid_backflow.cpp LABELS physics fluid RANKS 1 2)
 talus_gtest(test_fluid_cavity1000 SOURCES test_fluid_cavity1000.cpp LABELS physics fluid)
 talus_gtest(test_fluid_parallel SOURCES test_fluid_parallel.cpp LABELS physics fluid RANKS 2)
 talus_gtest(test_fluid_decks SOURCES test_fluid_decks.cpp LABELS unit fluid RANKS 1 2)

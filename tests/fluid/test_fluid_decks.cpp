@@ -43,6 +43,32 @@ TEST(FluidDecks, EveryFluidDeckTranslates) {
   EXPECT_EQ(poiseuille.projection, fluid::SubscaleProjection::Orthogonal);
 }
 
+// The backflow term came with its key, on by default: a run folder written before holds a
+// deck without the key, and that run had no term. Its deck reads as backflow 0 (the key's
+// `before` value), so a study reruns it instead of passing it as current; a deck that
+// states the key is read as written.
+TEST(FluidDecks, HeldDeckWithoutBackflowRanWithout) {
+  std::ifstream in(input("fluid_rest.yaml"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string yaml = ss.str();
+  const auto at = yaml.find("type: slip");
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, 10, "type: pressure");
+  const Deck now = load_deck_text(yaml, "now.yaml");
+  EXPECT_DOUBLE_EQ(now.num("fluid/bc/top/backflow"), 1.0);
+  const auto changes = deck_changes(yaml, now, [](const std::string&) { return false; });
+  ASSERT_EQ(changes.size(), 4u);  // every group of the held deck lacks the key
+  EXPECT_EQ(changes[3], "key 'fluid/bc/top/backflow' was 0, now 1");
+  std::string stated = yaml;
+  for (const char* g : {"bottom:", "top:", "left:", "right:"}) {
+    const auto p = stated.find(std::string("      ") + g);
+    ASSERT_NE(p, std::string::npos) << g;
+    stated.insert(stated.find('\n', p) + 1, "        backflow: 1.0\n");
+  }
+  EXPECT_TRUE(deck_changes(stated, now, [](const std::string&) { return false; }).empty());
+}
+
 TEST(FluidDecks, UnknownFluidKeyIsRejected) {
   EXPECT_THROW(load_deck_text("talus:\n  fluid:\n    viscosty: 1.0\n", "typo"), DeckError);
 }

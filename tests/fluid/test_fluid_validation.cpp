@@ -170,7 +170,8 @@ TEST(FluidValidation, KovasznayConvergesAtExpectedRates) {
 
 // Semi-implicit drag: a channel with slip walls and traction-free ends, fluid at rest,
 // uniform K and grain velocity U: one backward-Euler step gives the uniform
-// v = K U / (rho / dt + K / phi) exactly (the flow is P1 and r_M vanishes).
+// v = K U / (rho / dt + K / phi) exactly (the flow is P1 and r_M vanishes). With the
+// backflow term left on at the inlet the step is 6.5e-5 v off (its traction rho v^2).
 TEST(FluidValidation, SemiImplicitDragStepIsExact) {
   FluidConfig c = cases::poiseuille_p1(4);
   c.steady = false;
@@ -179,6 +180,7 @@ TEST(FluidValidation, SemiImplicitDragStepIsExact) {
   c.viscosity = 1e-3;
   c.bcs = {cases::bc("bottom", BcType::Slip), cases::bc("top", BcType::Slip),
            cases::bc("left", BcType::Outflow), cases::bc("right", BcType::Outflow)};
+  c.bcs[2].backflow = 0.0;  // the stream enters on the left: an inflow, not a backflow
   FluidSolver s(c, MPI_COMM_WORLD);
   s.set_porosity([](double, double) { return 0.5; });
   const long long n = s.num_owned_nodes();
