@@ -58,17 +58,6 @@ int run_one(const Campaign& c, const CampaignRun& r, const RunOptions& base, boo
   }
 }
 
-// A run folder made by another deck (the deck file or the overrides edited since; keys added
-// to talus since count at their defaults): what it holds is not this run's, so it is
-// neither skipped nor resumed.
-bool deck_changed(const CampaignRun& r, const std::string& dir) {
-  std::ifstream f(dir + "/deck.yaml");
-  if (!f) return false;
-  std::stringstream held;
-  held << f.rdbuf();
-  return !deck_changes(held.str(), load_deck(r.deck, r.sets), [](const std::string&) { return false; }).empty();
-}
-
 int run_job(const Campaign& c, const std::vector<int>& job, const RunOptions& base, bool quiet, int group) {
   int worst = 0;
   for (int r : job) {
@@ -157,6 +146,17 @@ void print_list(const Campaign& c, const std::vector<std::vector<int>>& jobs, co
 }
 
 }  // namespace
+
+// A run folder made by another deck (the deck file or the overrides edited since; keys added
+// to talus since count at their defaults, or at the value that was the behaviour before
+// them): what it holds is not this run's, so it is neither skipped nor resumed.
+bool deck_changed(const CampaignRun& r, const std::string& dir) {
+  std::ifstream f(dir + "/deck.yaml");
+  if (!f) return false;
+  std::stringstream held;
+  held << f.rdbuf();
+  return !deck_changes(held.str(), load_deck(r.deck, r.sets), [](const std::string&) { return false; }).empty();
+}
 
 void estimate(CampaignRun& r) {
   const Deck d = load_deck(r.deck, r.sets);

@@ -49,6 +49,10 @@ std::vector<std::vector<int>> campaign_jobs(const Campaign& c);
 using TableWriter = void (*)(const Campaign&);
 int run_campaign(const Campaign& c, const RunOptions& base, const CampaignOptions& co, TableWriter table);
 
+// Whether the run's folder was made by another deck (the deck file or its overrides edited
+// since, or talus changed a default: deck_changes): what it holds is not this run's.
+bool deck_changed(const CampaignRun& r, const std::string& dir);
+
 // A run's summary.json as (key, text) pairs: numbers as written, strings unquoted; arrays
 // left out. Empty when the run has none.
 std::vector<std::pair<std::string, std::string>> read_summary(const std::string& dir);

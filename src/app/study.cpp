@@ -104,8 +104,10 @@ void write_study_table(const Campaign& c) {
   int done = 0;
   for (const auto& r : c.runs) {
     const std::string dir = c.dir + "/" + r.name;
-    const auto s = read_summary(dir);
-    const std::string st = status_of(s, dir);
+    // A folder another deck made holds no result of this run (it reruns afresh).
+    const bool stale = deck_changed(r, dir);
+    const auto s = stale ? decltype(read_summary(dir)){} : read_summary(dir);
+    const std::string st = stale ? "stale (deck changed)" : status_of(s, dir);
     done += st == "done";
     os << label(r, "group") << "," << label(r, "scale") << "," << label(r, "condition") << ","
        << summary_value(s, "column.aspect_ratio", label(r, "aspect_ratio")) << "," << label(r, "theta0") << ","

@@ -55,7 +55,9 @@ void write_sweep_table(const Campaign& c) {
   std::vector<std::string> keys;
   std::vector<std::vector<std::pair<std::string, std::string>>> sums;
   for (const auto& r : c.runs) {
-    sums.push_back(read_summary(c.dir + "/" + r.name));
+    const std::string dir = c.dir + "/" + r.name;  // another deck's folder: no result
+    if (deck_changed(r, dir)) sums.push_back({{"status", "stale"}});
+    else sums.push_back(read_summary(dir));
     for (const auto& [k, v] : sums.back())
       if (tabled(k, v))
         if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);

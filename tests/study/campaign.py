@@ -206,6 +206,12 @@ def test_stale(talus, mpirun, out):
     shutil.copytree(ref, st)
     cmd = [talus, "study", STUDY, "--out", st, "--kokkos-threads=1", "--select", "group=random",
            "--set", "column/max_time=0.3"]
+    # The table of the edited study, before it reruns: the old folders hold no result of it.
+    run(cmd + ["--table"])
+    with open(os.path.join(st, "runs.csv")) as f:
+        stale = list(csv.DictReader(f))
+    if len(stale) != 4 or any(r["status"] != "stale (deck changed)" or r["runout"] != "nan" for r in stale):
+        sys.exit(f"FAIL: the table of runs whose deck changed: {stale}")
     log = run(cmd)
     if log.count("its deck changed since it ran") != 4:
         sys.exit(f"FAIL: 4 runs had their deck changed, the log says:\n{log}")
