@@ -18,25 +18,40 @@
 
 namespace talus {
 
+// The solver's options, with the defaults of a deck: the engine's settings extend this
+// struct, and the schema takes each nscd/* default from it (src/sim/nscd_keys.cpp).
 struct NscdOptions {
   std::string solver = "gauss_seidel";
   double tol = 1e-6;
   int max_iterations = 2000;
   double relaxation = 0.3;        // Jacobi
   double omega = 1.0;             // Gauss-Seidel over-relaxation, in (0, 2)
-  bool alternate = false;         // reverse the colour order every other iteration
-  int alternate_after = 0;        // ... once this many iterations did not converge
-  int check_every = 1;            // iterations between convergence checks
+  bool alternate_order = true;    // reverse the colour order every other iteration
+  int alternate_after = 20;       // ... once this many iterations did not converge
+  int check_every = 5;            // iterations between convergence checks
   bool active_set = false;        // sweep only contacts whose bodies moved
   double active_fraction = 0.1;   // a body moved: change > fraction * tol / dt
   bool stagnation_exit = false;   // stop early when the cap cannot be beaten
-  bool cycle_exit = false;        // stop when the measured change repeats exactly
-  int plateau_window = 0;         // stop when the change has not halved in this many iterations (0: off)
-  bool fused = false;             // full iterations between checks in one launch (host threads, > 1)
-  bool incremental_colours = false;  // persisting contacts keep their colours
+  bool cycle_exit = true;         // stop when the measured change repeats exactly
+  int plateau_window = 200;       // stop when the change has not halved in this many iterations (0: off)
+  bool fused_sweep = false;       // full iterations between checks in one launch (host threads, > 1)
+  bool incremental_colours = true;  // persisting contacts keep their colours
   double band_height = 0;         // sweep band by band of this height (m), then by colour (0: by colour)
   bool nesterov = false;          // momentum between checks (not with the active set)
-  int tail_after = 0;             // the active set from this many iterations without halving (0: off)
+  int tail_after = 20;            // the active set from this many iterations without halving (0: off)
+
+  // The solver before these options: one colour order, every iteration checked, one
+  // launch per colour, no early exit, no acceleration (the column's legacy preparation,
+  // the tests' legacy variant).
+  void plain() {
+    omega = 1.0;
+    alternate_order = active_set = fused_sweep = incremental_colours = stagnation_exit = cycle_exit = false;
+    nesterov = false;
+    tail_after = 0;
+    band_height = 0;
+    check_every = 1;
+    plateau_window = 0;
+  }
 };
 
 struct NscdStats {
@@ -192,7 +207,7 @@ void Nscd::for_colours(const std::vector<int>& lo, bool reverse, const char* lab
 inline void Nscd::sweep(const Bodies& b, int it, bool full, bool mark, double omega, double threshold) {
   PackedSweep s{packed.body, packed.data, packed.list, b.v, b.inv_mass, b.inv_inertia, b.reach, packed.stamp,
                 omega, threshold, it, !full, mark};
-  const bool reverse = opt.alternate && it > opt.alternate_after && (it - opt.alternate_after) % 2 == 0;
+  const bool reverse = opt.alternate_order && it > opt.alternate_after && (it - opt.alternate_after) % 2 == 0;
   for_colours(full ? colour_lo_ : active_lo_, reverse, "Nscd::gauss_seidel_colour", s);
 }
 
@@ -303,7 +318,7 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
   const int k = std::max(1, opt.check_every);
   bool active = gs && opt.active_set;  // also switched on for a stalled tail (tail_after)
   // One thread sweeps every colour inline already; a device would run one team only.
-  const bool fuse = opt.fused && kHostExec && exec_t().concurrency() > 1;
+  const bool fuse = opt.fused_sweep && kHostExec && exec_t().concurrency() > 1;
   const double threshold = opt.active_fraction * opt.tol / dt;
   double omega = opt.omega, last_err = -1;
   CycleWatch cycle;
@@ -331,7 +346,7 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
       const int it1 = std::min(opt.max_iterations, (it + k - 1) / k * k);
       FusedIterations f{PackedSweep{packed.body, packed.data, packed.list, b.v, b.inv_mass, b.inv_inertia, b.reach,
                                     packed.stamp, omega, threshold, it, false, false},
-                        colouring.colour_start, colouring.groups, it, it1, b.n, opt.alternate, opt.alternate_after,
+                        colouring.colour_start, colouring.groups, it, it1, b.n, opt.alternate_order, opt.alternate_after,
                         true, v_prev};
       Kokkos::Timer launch;
       f.run();
@@ -372,7 +387,7 @@ inline NscdStats Nscd::solve(const Bodies& b, Contacts& c, double dt) {
     // a = 1 flow: the same change to 10 digits at 100 and 2,000 iterations); no further
     // iteration helps, so stop now and let the caller split or accept. Not before the
     // colour order alternates: that breaks some cycles, and halves the change of others.
-    if (opt.cycle_exit && it >= 4 * k + (opt.alternate ? opt.alternate_after : 0) && cycle.repeats(st.error)) {
+    if (opt.cycle_exit && it >= 4 * k + (opt.alternate_order ? opt.alternate_after : 0) && cycle.repeats(st.error)) {
       st.cycled = true;
       break;
     }

@@ -1,4 +1,4 @@
-// The run and grain parts of the deck schema. Every solver setting is a key here.
+// The run, physics and scene parts of the deck schema (the nscd keys: src/sim/nscd_keys.cpp).
 #include "core/deck.hpp"
 #include "core/presets.hpp"
 
@@ -45,104 +45,17 @@ void run_schema(Schema& s) {
         0.0, 1e9);
 }
 
-void grain_schema(Schema& s) {
+void physics_schema(Schema& s) {
   s.section("physics", "gravity and materials");
   s.array("physics/gravity", "[0.0, -9.81]", "gravity vector (m/s^2)", 2);
   s.num("physics/density", 1840.0, "grain density (kg/m^3)", 1e-6, 1e6);
   s.num("physics/friction_grain", 0.9, "grain-grain Coulomb friction coefficient mu_g", 0.0, 100.0);
   s.num("physics/friction_wall", 0.3, "grain-wall Coulomb friction coefficient mu_w", 0.0, 100.0);
 
-  s.section("nscd", "nonsmooth contact dynamics solver");
-  s.num("nscd/dt", 1e-4, "time step (s)", 1e-9, 1.0);
-  s.text("nscd/solver", "gauss_seidel", "contact solver: coloured nonlinear Gauss-Seidel or relaxed Jacobi",
-         {"gauss_seidel", "jacobi"});
-  s.num("nscd/tol", 1e-6, "convergence: change of the velocity correction times dt, a length (m)", 1e-16, 1.0);
-  s.integer("nscd/max_iterations", 2000, "iteration cap per step", 1, 100000000);
-  s.num("nscd/jacobi_relaxation", 0.3, "relaxation of the Jacobi variant", 1e-3, 1.0);
-  s.num("nscd/omega", 1.0,
-        "over-relaxation of the coloured Gauss-Seidel (1: none); the relaxed impulse is projected back "
-        "onto the Coulomb cone, and a growing change falls back to 1 for the rest of the step",
-        0.05, 1.95);
-  s.flag("nscd/alternate_order", true, "Gauss-Seidel: sweep the colours in reverse order every other iteration");
-  s.integer("nscd/alternate_after", 20,
-            "alternate only once this many iterations of the step did not converge (easy steps keep one order: "
-            "at rest, alternating slows the convergence)", 0, 100000000);
-  s.integer("nscd/check_every", 5, "iterations between two convergence checks (one reduction each)", 1, 100000);
-  s.flag("nscd/active_set", false,
-         "Gauss-Seidel: sweep only contacts one of whose bodies moved in the last iteration; convergence "
-         "is accepted only after a full confirming sweep");
-  s.num("nscd/active_fraction", 0.1,
-        "active set: a body moved when a contact changed its velocity by more than this fraction of tol/dt",
-        0.0, 1.0);
-  s.flag("nscd/stagnation_exit", false,
-         "stop a solve early when the measured rate of change cannot reach tol within max_iterations "
-         "(the step is then split, or accepted and counted)");
-  s.flag("nscd/cycle_exit", true,
-         "stop a solve as soon as its measured change repeats exactly (Gauss-Seidel locked in a cycle, which "
-         "no further iteration breaks; the step is then split, or accepted and counted in nscd.cycles)");
-  s.integer("nscd/plateau_window", 200,
-            "stop a solve whose measured change has not halved in this many iterations (0: off; Gauss-Seidel "
-            "wandering on a plateau, which no further iteration helps; the step is then split, or accepted and "
-            "counted in nscd.plateaus)",
-            0, 1000000);
-  s.num("nscd/sleep_speed", 0.0,
-        "sleeping bodies: a body whose every point is slower than this times sqrt(|g| d) (d: the smallest "
-        "disk's diameter) for nscd/sleep_steps steps in a row, pressed by a contact, after a converged solve, "
-        "is static (out of the contact problem, its contacts held) until an awake partner moves faster than "
-        "twice this or presses it harder than before (the sub-step is then solved again with it awake), or a "
-        "wall, the friction or gravity changes (0: off; the column's preparation never sleeps; "
-        "docs/numerics.md)",
-        0.0, 1.0);
-  s.integer("nscd/sleep_steps", 50, "sleeping bodies: steps in a row below nscd/sleep_speed before a body sleeps",
-            1, 1000000);
-  s.flag("nscd/fused_sweep", false,
-         "Gauss-Seidel without active set, on more than one host thread: run the iterations between two checks "
-         "in one launch (one team, a barrier between colours) instead of one launch per colour; same result; "
-         "1.2x faster on the small decks on 2 idle cores, 0.95x when the second core is slowed by other work. "
-         "A launch far slower than its work (spinning barriers when the cores are shared) turns it off for a "
-         "while, longer after each stall (nscd.fused_stalls in summary.json)");
-  s.flag("nscd/incremental_colours", true,
-         "Gauss-Seidel: contacts that persist from the last step keep their colour and only new contacts "
-         "are coloured (a fresh colouring when the count grows by a quarter); the colouring is checkpointed");
-  s.num("nscd/band_height", 0.0,
-        "Gauss-Seidel: sweep the contacts by horizontal bands of this height (m), from the lowest up "
-        "(reversed with the colour order), each band by colours: an order along gravity; measured "
-        "0.67x the iterations at a = 4 but 1.6x at a = 8 (docs/performance.md; 0: by colours alone)",
-        0.0, 1e3);
-  s.text("nscd/acceleration", "none",
-         "Nesterov momentum on the iterates between two convergence checks, restarted when the measured "
-         "change grows (not with the active set, which it would defeat: the deck is refused)",
-         {"none", "nesterov"});
-  s.integer("nscd/tail_after", 20,
-            "Gauss-Seidel: once a solve's measured change has not halved in this many iterations, sweep only "
-            "the contacts of bodies that still move (the active set, nscd/active_fraction) for the rest of it, "
-            "with a full confirming sweep before acceptance (0: off; below nscd/plateau_window to act); a "
-            "stalled solve is held by a few bodies: 1.2-1.9x on the tall column's flow (docs/performance.md)",
-            0, 1000000);
-  s.integer("nscd/max_splits", 2,
-            "a solve that does not converge is redone as two sub-steps of dt/2 and tol/2, at most this many "
-            "levels deep; past that it is accepted and counted (summary: nscd.unconverged_steps)",
-            0, 20);
-  s.flag("nscd/warm_start", true, "start each step from the previous impulses (matched by contact key)");
-  s.num("nscd/alert", 0.5, "alert distance as a fraction of the smallest disk radius", 0.0, 10.0);
-  s.num("nscd/skin", 0.5,
-        "neighbour-list skin, fraction of the smallest radius: candidate pairs are found again only once "
-        "a disk moved half of it (0: full detection every sub-step; the contacts are the same either way)",
-        0.0, 10.0);
-  s.num("nscd/overlap_projection", 0.0,
-        "Gauss-Seidel: after each position update, contacts predicted deeper than this fraction of the "
-        "smallest diameter are pushed back to it by shifting the grains (velocities untouched, so no kinetic "
-        "energy is injected; summary: nscd.projected_contacts); 0 for off, as in the paper",
-        0.0, 0.5);
-  s.integer("nscd/projection_sweeps", 1000,
-            "most Gauss-Seidel sweeps of one overlap projection (it stops once no contact is deeper than the "
-            "allowance by a tenth of it; a tall pile settling under gravity needs hundreds)",
-            1, 100000);
-  s.num("nscd/substep_fraction", 0.125,
-        "sub-step when the fastest grain would move more than this fraction of the smallest radius",
-        1e-3, 1.0);
-  s.integer("nscd/max_substeps", 64, "most sub-steps in one step", 1, 100000);
+}
 
+// The scene and its kinds (after the nscd keys of src/sim/nscd_keys.cpp).
+void scene_schema(Schema& s) {
   s.section("scene", "what is simulated");
   s.text("scene/kind", "column", "column: the paper's collapse (immersed when the deck has a fluid section); "
                                  "bodies: explicit bodies and walls; fluid: a fluid-only case (fluid/case)",
@@ -251,6 +164,7 @@ void check_solver(const Deck& deck) {
 
 [[maybe_unused]] const bool solver_checked = register_deck_check("*", check_solver);
 [[maybe_unused]] const bool run_registered = register_schema(0, run_schema);
-[[maybe_unused]] const bool grains_registered = register_schema(1, grain_schema);
+[[maybe_unused]] const bool physics_registered = register_schema(1, physics_schema);
+[[maybe_unused]] const bool scene_registered = register_schema(3, scene_schema);
 
 }  // namespace talus

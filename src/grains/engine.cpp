@@ -218,24 +218,8 @@ Engine::Relief Engine::relieve_overlaps(int max_sweeps) {
 void Engine::substep(double dt, int level, StepStats& st) {
   // Settings may change between steps (tests, stages): the solver reads them here.
   NscdOptions& o = nscd_.opt;
-  o.solver = settings.solver;
+  o = settings;  // the solver's part of the settings
   o.tol = std::ldexp(settings.tol, -level);
-  o.max_iterations = settings.max_iterations;
-  o.relaxation = settings.relaxation;
-  o.omega = settings.omega;
-  o.alternate = settings.alternate_order;
-  o.alternate_after = settings.alternate_after;
-  o.check_every = settings.check_every;
-  o.active_set = settings.active_set;
-  o.active_fraction = settings.active_fraction;
-  o.stagnation_exit = settings.stagnation_exit;
-  o.cycle_exit = settings.cycle_exit;
-  o.plateau_window = settings.plateau_window;
-  o.fused = settings.fused_sweep;
-  o.incremental_colours = settings.incremental_colours;
-  o.band_height = settings.band_height;
-  o.nesterov = settings.nesterov;
-  o.tail_after = settings.tail_after;
   Kokkos::Timer clock;
   detect();
   st.max_overlap = std::max(st.max_overlap, measured_overlap());

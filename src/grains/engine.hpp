@@ -27,26 +27,9 @@ struct SegmentSpec {
   bool gate = false;
 };
 
-struct EngineSettings {
+// The engine's settings: the solver's options (NscdOptions, once) and the step's own.
+struct EngineSettings : NscdOptions {
   double gx = 0, gy = -9.81;
-  double tol = 1e-6;
-  int max_iterations = 2000;
-  std::string solver = "gauss_seidel";
-  double relaxation = 0.3;        // Jacobi
-  double omega = 1.0;             // Gauss-Seidel over-relaxation
-  bool alternate_order = true;    // reverse the colour order every other iteration
-  int alternate_after = 20;       // ... once this many iterations did not converge
-  int check_every = 5;            // iterations between convergence checks
-  bool active_set = false;
-  double active_fraction = 0.1;
-  bool stagnation_exit = false;
-  bool cycle_exit = true;         // a solve locked in a cycle stops at once
-  int plateau_window = 200;       // a solve whose change has not halved in this many iterations stops
-  bool fused_sweep = false;       // full iterations between checks in one launch (guarded, host threads)
-  bool incremental_colours = true;   // persisting contacts keep their colours
-  bool nesterov = false;          // momentum between convergence checks (nscd_momentum.hpp)
-  int tail_after = 20;            // active set from this many iterations without halving (0: off)
-  double band_height = 0;         // sweep by horizontal bands of this height (m), then colours (0: off)
   int max_splits = 2;             // an unconverged step is redone as two of dt/2, tol/2
   bool warm_start = true;
   double alert = 0.5;            // fraction of the smallest radius
@@ -59,6 +42,13 @@ struct EngineSettings {
   double damping = 0;  // viscous damping of body velocities (1/s): sample preparation only
   double sleep_speed = 0;  // bodies slower than this x sqrt(|g| d_min) for sleep_steps steps sleep (0: off)
   int sleep_steps = 50;
+
+  // The solver before its options (NscdOptions::plain), without splits or projection.
+  void legacy() {
+    plain();
+    max_splits = 0;
+    overlap_projection = 0;
+  }
 };
 
 struct StepStats {

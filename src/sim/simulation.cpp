@@ -34,44 +34,6 @@ void install_signal_handlers() {
 }
 bool interrupted() { return g_signal != 0; }
 
-EngineSettings engine_settings(const Deck& deck) {
-  EngineSettings s;
-  auto g = deck.array("physics/gravity");
-  s.gx = g[0];
-  s.gy = g[1];
-  s.tol = deck.num("nscd/tol");
-  s.max_iterations = deck.integer("nscd/max_iterations");
-  s.solver = deck.text("nscd/solver");
-  s.relaxation = deck.num("nscd/jacobi_relaxation");
-  s.omega = deck.num("nscd/omega");
-  s.alternate_order = deck.flag("nscd/alternate_order");
-  s.alternate_after = deck.integer("nscd/alternate_after");
-  s.check_every = deck.integer("nscd/check_every");
-  s.active_set = deck.flag("nscd/active_set");
-  s.active_fraction = deck.num("nscd/active_fraction");
-  s.stagnation_exit = deck.flag("nscd/stagnation_exit");
-  s.cycle_exit = deck.flag("nscd/cycle_exit");
-  s.plateau_window = deck.integer("nscd/plateau_window");
-  s.fused_sweep = deck.flag("nscd/fused_sweep");
-  s.incremental_colours = deck.flag("nscd/incremental_colours");
-  s.band_height = deck.num("nscd/band_height");
-  s.nesterov = deck.text("nscd/acceleration") == "nesterov";
-  s.tail_after = deck.integer("nscd/tail_after");
-  s.max_splits = deck.integer("nscd/max_splits");
-  s.warm_start = deck.flag("nscd/warm_start");
-  s.alert = deck.num("nscd/alert");
-  s.skin = deck.num("nscd/skin");
-  s.overlap_projection = deck.num("nscd/overlap_projection");
-  s.projection_sweeps = deck.integer("nscd/projection_sweeps");
-  s.substep_fraction = deck.num("nscd/substep_fraction");
-  s.max_substeps = deck.integer("nscd/max_substeps");
-  s.sleep_speed = deck.num("nscd/sleep_speed");
-  s.sleep_steps = deck.integer("nscd/sleep_steps");
-  s.mu_grain = deck.num("physics/friction_grain");
-  s.mu_wall = deck.num("physics/friction_wall");
-  return s;
-}
-
 Simulation::Simulation(const Deck& d, Output& o)
     : deck(d), out(o), engine(engine_settings(d)), dt(d.num("nscd/dt")),
       max_grain_speed_(d.num("run/max_grain_speed")), max_overlap_(d.num("run/max_overlap")),

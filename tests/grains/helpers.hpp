@@ -92,11 +92,7 @@ inline void apply_variant(EngineSettings& s) {
   const std::string name = v ? v : "";
   if (name.empty() || name == "baseline") return;
   if (name == "legacy") {  // the solver before the options: every iteration checked, one launch per colour
-    s.alternate_order = s.fused_sweep = s.incremental_colours = s.stagnation_exit = false;
-    s.check_every = 1;
-    s.max_splits = 0;
-    s.plateau_window = 0;
-    s.tail_after = 0;
+    s.legacy();
   } else if (name == "overrelaxed") {
     s.omega = 1.4;
     s.alternate_order = true;

@@ -133,15 +133,7 @@ void use_preparation_settings(ColumnRun& run) {
   if (deck.text("column/preparation_solver") == "legacy") {
     // Measured: every option of the fast-flow solver, each alone, loosened the oriented
     // sample (porosity 0.199 -> 0.205-0.213) and let its brick wall fall (docs/validation.md).
-    es.omega = 1;
-    es.alternate_order = es.active_set = es.fused_sweep = es.incremental_colours = es.stagnation_exit = es.cycle_exit = false;
-    es.nesterov = false;
-    es.tail_after = 0;
-    es.band_height = 0;
-    es.check_every = 1;
-    es.max_splits = 0;
-    es.plateau_window = 0;
-    es.overlap_projection = 0;
+    es.legacy();
   }
 }
 
