@@ -214,7 +214,7 @@ void check_bc_groups(const Deck& deck) {
 
 }  // namespace
 
-[[maybe_unused]] const bool fluid_registered = register_schema(4, fluid_schema);
+[[maybe_unused]] const bool fluid_registered = register_schema(5, fluid_schema);
 [[maybe_unused]] const bool mesh_checked = register_deck_check("*", check_mesh_sizes);
 [[maybe_unused]] const bool bc_checked = register_deck_check("*", check_bc_groups);
 

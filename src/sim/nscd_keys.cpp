@@ -180,6 +180,13 @@ void nscd_schema(Schema& s) {
   bind_nscd(r, defaults);
 }
 
+// Momentum moves every body between checks, so an active set would sweep them all.
+void check_solver(const Deck& deck) {
+  if (deck.text("nscd/acceleration") != "none" && deck.flag("nscd/active_set"))
+    throw DeckError("deck " + deck.file + ": key 'nscd/acceleration': " + deck.text("nscd/acceleration") +
+                    " does not combine with nscd/active_set: true (set one of them off)");
+}
+
 }  // namespace
 
 EngineSettings engine_settings(const Deck& deck) {
@@ -196,5 +203,6 @@ EngineSettings engine_settings(const Deck& deck) {
 
 // After the physics keys (core/schema.cpp, 1), before the scene's (3).
 [[maybe_unused]] const bool nscd_registered = register_schema(2, nscd_schema);
+[[maybe_unused]] const bool solver_checked = register_deck_check("*", check_solver);
 
 }  // namespace talus
