@@ -1,18 +1,27 @@
 #pragma once
 // talus types: the execution space and every View the kernels touch.
 // The backend comes from Tpetra's default node (OpenMP, Serial or CUDA, whichever
-// Trilinos was built with); nothing below names a backend.
+// Trilinos was built with), or, in a build of the grains module on Kokkos alone
+// (TALUS_KOKKOS_ONLY, cmake/grains_only/), from Kokkos' default execution space;
+// nothing below names a backend.
 #include <string>
 #include <type_traits>
 
 #include <Kokkos_Core.hpp>
+#ifndef TALUS_KOKKOS_ONLY
 #include <Tpetra_Details_DefaultTypes.hpp>
+#endif
 
 namespace talus {
 
+#ifdef TALUS_KOKKOS_ONLY
+using exec_t = Kokkos::DefaultExecutionSpace;
+using mem_t = exec_t::memory_space;
+#else
 using node_t = Tpetra::Details::DefaultTypes::node_type;  // == Tpetra::Map<>::node_type
 using exec_t = node_t::execution_space;
 using mem_t = node_t::memory_space;
+#endif
 using device_t = Kokkos::Device<exec_t, mem_t>;
 using range_t = Kokkos::RangePolicy<exec_t>;
 

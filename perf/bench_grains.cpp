@@ -1,7 +1,11 @@
 // bench_grains N [steps] [solver]: step time, detection time and NSCD throughput
 // (contact updates per second) on a dense packing of N 3-disk grains settling in a
-// box. Prints one CSV line (header with --header). Run with --kokkos-threads=T.
-#include <mpi.h>
+// box. Prints one CSV line (header with --header), the final state's hash last: the same
+// on every thread count and backend build (cmake/grains_only.sh compares). Run with
+// --kokkos-threads=T.
+#ifndef TALUS_KOKKOS_ONLY
+#include <mpi.h>  // Tpetra's build: Kokkos under MPI, as talus runs it
+#endif
 #include <sys/resource.h>
 
 #include <Kokkos_Core.hpp>
@@ -11,11 +15,14 @@
 #include <string>
 
 #include "grains/engine.hpp"
+#include "grains/state_hash.hpp"
 
 using namespace talus;
 
 int main(int argc, char** argv) {
+#ifndef TALUS_KOKKOS_ONLY
   MPI_Init(&argc, &argv);
+#endif
   Kokkos::initialize(argc, argv);
   int rc = 0;
   {
@@ -23,7 +30,7 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i)
       if (std::string(argv[i]).rfind("--kokkos", 0) != 0) a.push_back(argv[i]);
     if (!a.empty() && a[0] == "--header") {
-      std::printf("grains,threads,disks,contacts,colours,reused,iterations,detect_ms,solve_ms,step_ms,updates_per_s,rss_mb\n");
+      std::printf("grains,threads,disks,contacts,colours,reused,iterations,detect_ms,solve_ms,step_ms,updates_per_s,rss_mb,state_hash\n");
       a.erase(a.begin());
     }
     const int n = a.size() > 0 ? std::atoi(a[0].c_str()) : 1000;
@@ -65,12 +72,14 @@ int main(int argc, char** argv) {
     double total = t.seconds();
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
-    std::printf("%d,%d,%d,%.0f,%.1f,%.2f,%.1f,%.3f,%.3f,%.3f,%.4g,%.1f\n", n, int(exec_t().concurrency()), e.disks.n,
+    std::printf("%d,%d,%d,%.0f,%.1f,%.2f,%.1f,%.3f,%.3f,%.3f,%.4g,%.1f,%s\n", n, int(exec_t().concurrency()), e.disks.n,
                 contacts / steps, colours / steps, reused / steps, iters / steps, 1e3 * e.timers.detect / steps,
                 1e3 * e.timers.solve / steps, 1e3 * total / steps, e.timers.contact_updates / e.timers.solve,
-                ru.ru_maxrss / 1024.0);
+                ru.ru_maxrss / 1024.0, state_hash(e).c_str());
   }
   Kokkos::finalize();
+#ifndef TALUS_KOKKOS_ONLY
   MPI_Finalize();
+#endif
   return rc;
 }

@@ -5,11 +5,6 @@
 
 namespace talus {
 
-Built& built() {
-  static Built b;
-  return b;
-}
-
 void report_built(Output& out) {
   const Built& b = built();
   auto& s = out.summary();

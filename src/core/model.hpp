@@ -5,15 +5,11 @@
 #include <string>
 #include <vector>
 
+#include "core/built.hpp"
 #include "core/deck.hpp"
 #include "io/output.hpp"
 
 namespace talus {
-
-struct Built {
-  int grain_engines = 0, meshes = 0, fluid_solvers = 0, couplers = 0;
-};
-Built& built();  // the counts of the run in progress (run_deck resets them)
 
 // "built: ..." in the log and model.* in summary.json.
 void report_built(Output& out);

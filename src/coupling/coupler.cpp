@@ -6,7 +6,7 @@
 
 #include "fluid/fluid_solver.hpp"
 #include "kernels/fluid/p1.hpp"
-#include "core/model.hpp"
+#include "core/built.hpp"
 
 namespace talus {
 

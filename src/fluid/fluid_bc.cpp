@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "core/model.hpp"
+#include "core/deck.hpp"
 
 
 namespace talus::fluid {

@@ -13,7 +13,6 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "core/model.hpp"
 
 
 namespace talus::fluid {

@@ -12,7 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/model.hpp"
+#include "core/built.hpp"
 
 namespace talus::fluid {
 

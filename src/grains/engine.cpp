@@ -1,8 +1,7 @@
 // The grain engine: building the state from specs and the Moreau-Jean step.
 #include "grains/engine.hpp"
 
-#include "grains/fclib.hpp"
-#include "core/model.hpp"
+#include "core/built.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -249,9 +248,9 @@ void Engine::substep(double dt, int level, StepStats& st) {
   st.total_iterations += st.nscd.iterations;
   st.cycles += st.nscd.cycled;
   st.plateaus += st.nscd.plateaued;
-  if (!export_path.empty()) {
-    write_fclib(export_path, *this, dt);
-    export_path.clear();
+  if (after_solve) {
+    after_solve(*this, dt);
+    after_solve = nullptr;
   }
   const int woke = sleeping ? wake_pushed(dt) : 0;
   st.woke += woke;

@@ -1,6 +1,7 @@
 #pragma once
 // The grain engine: the state and one Moreau-Jean step, reading like the data path:
 // free velocity -> detect -> warm start -> colour -> NSCD sweeps -> integrate.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -121,7 +122,9 @@ class Engine {
   Contacts contacts;
   double r_min = 0;  // smallest disk radius
   EngineSettings settings;
-  std::string export_path;
+  // If set, called once after the next solve, then cleared: the contact problem as solved
+  // (the FCLIB export of run/export_contact_step, io/fclib.hpp).
+  std::function<void(const Engine&, double dt)> after_solve;
   // Accumulated wall time of the phases (fenced) and local solves done, for perf/.
   struct Timers {
     double detect = 0, solve = 0, integrate = 0;
@@ -129,7 +132,7 @@ class Engine {
     double contact_updates = 0;  // local solves done, over every sub-step
     int detections = 0;          // full detections (neighbour-list rebuilds or every sub-step)
     long fused_launches = 0, fused_stalls = 0;  // nscd/fused_sweep: launches, and stalled ones
-  } timers;  // if set, the next solved contact problem goes there (FCLIB)
+  } timers;
 
   // Impulses of the last solve, by contact key (part of the checkpoint).
   struct WarmStart {

@@ -1,9 +1,10 @@
 #pragma once
-// Energies, state hashes and a host copy of the state, on the host in body order.
+// Energies and a host copy of the state, on the host in body order (and the state hash).
 #include <string>
 #include <vector>
 
 #include "grains/engine.hpp"
+#include "grains/state_hash.hpp"  // state_hash, with the energies
 
 namespace talus {
 
@@ -14,9 +15,6 @@ struct Energies {
   double ek() const { return ekx + eky + ekr; }
 };
 Energies energies(const Engine& e);  // E_p = -sum m g.x (zero at the origin)
-
-// FNV-1a of the bits of every body's pose and velocity: equal states, equal hashes.
-std::string state_hash(const Engine& e);
 
 struct HostState {
   std::vector<double> dx, dy, dr;   // disks

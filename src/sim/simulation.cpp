@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "core/comm.hpp"
+#include "io/fclib.hpp"
 #include "io/h5.hpp"
 #include "sim/diagnostics.hpp"
 
@@ -253,7 +254,10 @@ void Simulation::progress(double t_end) {
 }
 
 void Simulation::grain_step() {
-  if (step + 1 == export_step_ && out.writer()) engine.export_path = out.path("contact_problem.h5");
+  if (step + 1 == export_step_ && out.writer()) {
+    const std::string path = out.path("contact_problem.h5");
+    engine.after_solve = [path](const Engine& e, double dt) { write_fclib(path, e, dt); };
+  }
   last = engine.step(dt);
   time += dt;
   ++step;

@@ -10,7 +10,7 @@
 #include <cstdio>
 
 #include "helpers.hpp"
-#include "grains/fclib.hpp"
+#include "io/fclib.hpp"
 #include "io/h5.hpp"
 
 namespace talus {
@@ -28,7 +28,7 @@ TEST(Fclib, ExportedProblemIsSolvedByTheImpulses) {
   e.build(b, {{-1, 0, 1, 0, 1, false}});
   for (int i = 0; i < 50; ++i) e.step(dt);
   std::string path = "fclib_test_" + std::to_string(::getpid()) + ".h5";
-  e.export_path = path;
+  e.after_solve = [path](const Engine& en, double h) { write_fclib(path, en, h); };
   ASSERT_EQ(e.step(dt).substeps, 1);  // the exported contacts are still the engine's
   h5::File f(path, false);
   int m = 0, dim = 0;

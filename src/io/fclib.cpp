@@ -1,5 +1,5 @@
 // FCLIB local-problem export (see fclib.hpp).
-#include "grains/fclib.hpp"
+#include "io/fclib.hpp"
 
 #include <cstdio>
 #include <map>
