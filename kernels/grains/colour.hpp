@@ -304,7 +304,9 @@ struct Colouring {
   int fresh_colours_ = 0;  // colours of the last colouring from scratch
   bool prev_fresh_ = false;  // the last colouring was from scratch and prev_body_ holds its bodies
 
- private:
+ // Internals, public only because nvcc requires a public enclosing function (and public
+  // types) for an extended __host__ __device__ lambda; not part of the interface.
+ public:
   int2_v prev_body_;
   std::vector<char> state_;  // refresh(): per contact
   std::vector<int> queue_, gone_;

@@ -58,7 +58,8 @@ struct Detector {
   void run(const Bodies& b, const Disks& d, const Segments& s, const Materials& m, double alert,
            Contacts& c);
 
- private:
+  // The cell binning: public only because nvcc requires a public enclosing function for an
+  // extended __host__ __device__ lambda; not part of the interface.
   void bin(const Disks& d, double h);
 };
 

@@ -17,8 +17,11 @@ class NeighbourList {
   void invalidate() { alert_ = -1; }
   int rebuilds = 0;  // full detections so far
 
- private:
+  // Public only because nvcc requires a public enclosing function for an extended
+  // __host__ __device__ lambda; not part of the interface.
   bool stale(const Disks& d, const Segments& s, double alert, double skin) const;
+
+ private:
   Detector full_;
   Contacts cand_;   // candidate pairs (only their keys are used)
   vec2_v x_ref_;    // disk positions when the candidates were found

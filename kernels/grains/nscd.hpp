@@ -120,7 +120,9 @@ struct Nscd {
   // blocks and sweep order made here): a released sample's own overlaps.
   int relieve(const Bodies& b, Contacts& c, double allow, int sweeps);
 
- private:
+ // Internals, public only because nvcc requires a public enclosing function (and public
+  // types) for an extended __host__ __device__ lambda; not part of the interface.
+ public:
   template <class F>
   void for_colours(const std::vector<int>& lo, bool reverse, const char* label, const F& f) const;
   void prepare(const Bodies& b, const Contacts& c);

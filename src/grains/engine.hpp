@@ -143,22 +143,25 @@ class Engine {
   } warm;
   HeldContacts held;  // contacts between two sleeping (or fixed) bodies, out of the solve (part of the checkpoint)
 
- private:
+  // The step's parts: public only because nvcc requires a public enclosing function for an
+  // extended __host__ __device__ lambda; not part of the interface.
   void substep(double dt, int level, StepStats& st);
   void detect();
   double measured_overlap() const;
   int warm_start(double dt);
-  Detector detector_;
-  NeighbourList neighbours_;
-  Nscd nscd_;
-  bool seeded_ = false;  // the warm start came from seed_warm_start: colour and list afresh
-  vec3_v v_start_;  // velocities at the start of a sub-step, for a split
   // Sleeping bodies (src/grains/engine_sleep.cpp, kernels/grains/sleep.hpp).
   bool sleep_warm_start(double dt);  // the held contacts' forces in; whether a body woke since the last solve
   int wake_pushed(double dt);        // after a solve: the sleepers woken (the sub-step is then solved again)
   void hold_static_contacts();       // before the warm start is overwritten
   void sleep_at_step_end(StepStats& st);
   double sleep_speed() const;        // m/s
+
+ private:
+  Detector detector_;
+  NeighbourList neighbours_;
+  Nscd nscd_;
+  bool seeded_ = false;  // the warm start came from seed_warm_start: colour and list afresh
+  vec3_v v_start_;  // velocities at the start of a sub-step, for a split
   int_v sleep_next_;   // scratch of the wake pass
   real_v sleep_prev_;  // each contact's normal impulse before the solve (-1: new)
 };
