@@ -9,6 +9,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 log() { echo "[cuda] $*" >&2; }
 die() { echo "[cuda] ERROR: $*" >&2; exit 1; }
+# The toolkit not to be had (no mirror with non-free, no disk): the stage is skipped, said
+# loudly, unless TALUS_CUDA_REQUIRE=1; a compile that fails always fails.
+unavailable() {
+  [ "${TALUS_CUDA_REQUIRE:-0}" = 1 ] && die "$*"
+  echo "[cuda] SKIPPED: $* (TALUS_CUDA_REQUIRE=1 makes this an error)" >&2; exit 0
+}
 SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
 JOBS="${TALUS_JOBS:-$(nproc)}"
 CACHE_ROOT="${TALUS_DEPS_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/talus}"
@@ -30,11 +36,11 @@ if [ ! -x "$CUDA_BIN/nvcc" ] || ! command -v g++-11 >/dev/null; then
     [ -n "$URI" ] || URI="http://deb.debian.org/debian"
     printf 'Types: deb\nURIs: %s\nSuites: bookworm\nComponents: contrib non-free\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' "$URI" \
       | $SUDO tee /etc/apt/sources.list.d/talus-cuda.sources >/dev/null
-    $SUDO apt-get update -qq >&2 || die "apt-get update failed"
+    $SUDO apt-get update -qq >&2 || unavailable "apt-get update failed"
   fi
   log "installing nvidia-cuda-toolkit and g++-11 (about 1.6 GB)"
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends nvidia-cuda-toolkit g++-11 >&2 \
-    || die "apt-get install nvidia-cuda-toolkit g++-11 failed"
+    || unavailable "apt-get install nvidia-cuda-toolkit g++-11 failed"
 fi
 NVCC_VERSION=$("$CUDA_BIN/nvcc" --version | sed -n 's/.*release \([0-9.]*\).*/\1/p')
 log "nvcc $NVCC_VERSION ($CUDA_BIN/nvcc), host compiler $(g++-11 -dumpversion)"
