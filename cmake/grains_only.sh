@@ -4,7 +4,8 @@
 # Kokkos when trilinos-all-dev is installed (the Serial backend check installs it); checks
 # that no header outside Kokkos, the C++ library, kernels/, src/grains/ and
 # src/core/built.hpp is compiled in; and that every build ends the benchmark in the same
-# state as talus' own bench_grains (the state hash, bit for bit). docs/build.md.
+# state as talus' own bench_grains, and a collapse window (bench_window) too (the state
+# hash, bit for bit). docs/build.md.
 #   bash cmake/grains_only.sh [TALUS_BUILD]   # default ${TALUS_BUILD_DIR:-build}
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,6 +20,16 @@ ARGS=(300 30 --kokkos-threads=1)
 want=$("$FULL/perf/bench_grains" "${ARGS[@]}" | tail -1 | awk -F, '{print $NF}')
 [ -n "$want" ] || die "talus' bench_grains printed no state hash"
 log "talus' bench_grains ${ARGS[*]}: state $want"
+# A window of a collapse (the tiny column 200 steps after its release), stepped 100 times.
+WIN_DIR=build-grains-window
+rm -rf "$WIN_DIR"
+"$FULL/talus" run tests/decks_ok/tiny_column.yaml --out "$WIN_DIR" --quiet --kokkos-threads=1 \
+  --set run/max_steps=3800 --set run/export_window_step=3740 >/dev/null 2>&1 || true
+[ -f "$WIN_DIR/window.txt" ] || die "talus wrote no window (run/export_window_step) in $WIN_DIR"
+WARGS=("$WIN_DIR/window.txt" 100 --kokkos-threads=1)
+want_w=$("$FULL/perf/bench_window" "${WARGS[@]}" | tail -1 | awk -F, '{print $NF}')
+[ -n "$want_w" ] || die "talus' bench_window printed no state hash"
+log "talus' bench_window on the tiny column's collapse, 100 steps: state $want_w"
 
 check() {  # NAME KOKKOS_DIR
   local name=$1 kdir=$2 dir=build-grains-$1
@@ -54,7 +65,9 @@ for h in heads:
   local got
   got=$("$dir/bench_grains" "${ARGS[@]}" | tail -1 | awk -F, '{print $NF}')
   [ "$got" = "$want" ] || die "$name: bench_grains ended in state $got, talus' build in $want"
-  log "$name: built on Kokkos alone, headers clean, state $got (the same)"
+  got=$("$dir/bench_window" "${WARGS[@]}" | tail -1 | awk -F, '{print $NF}')
+  [ "$got" = "$want_w" ] || die "$name: bench_window ended in state $got, talus' build in $want_w"
+  log "$name: built on Kokkos alone, headers clean, bench_grains and bench_window in the same states"
 }
 check openmp "$PREFIX/lib/cmake/Kokkos"
 if [ -f /usr/lib/x86_64-linux-gnu/cmake/Kokkos/KokkosConfig.cmake ]; then

@@ -3,9 +3,6 @@
 // box. Prints one CSV line (header with --header), the final state's hash last: the same
 // on every thread count and backend build (cmake/grains_only.sh compares). Run with
 // --kokkos-threads=T.
-#ifndef TALUS_KOKKOS_ONLY
-#include <mpi.h>  // Tpetra's build: Kokkos under MPI, as talus runs it
-#endif
 #include <sys/resource.h>
 
 #include <Kokkos_Core.hpp>
@@ -14,18 +11,16 @@
 #include <cstdlib>
 #include <string>
 
+#include "bench_env.hpp"
 #include "grains/engine.hpp"
 #include "grains/state_hash.hpp"
 
 using namespace talus;
 
 int main(int argc, char** argv) {
-#ifndef TALUS_KOKKOS_ONLY
-  MPI_Init(&argc, &argv);
-#endif
-  Kokkos::initialize(argc, argv);
   int rc = 0;
   {
+    BenchEnv env(argc, argv);
     std::vector<std::string> a;
     for (int i = 1; i < argc; ++i)
       if (std::string(argv[i]).rfind("--kokkos", 0) != 0) a.push_back(argv[i]);
@@ -77,9 +72,5 @@ int main(int argc, char** argv) {
                 1e3 * e.timers.solve / steps, 1e3 * total / steps, e.timers.contact_updates / e.timers.solve,
                 ru.ru_maxrss / 1024.0, state_hash(e).c_str());
   }
-  Kokkos::finalize();
-#ifndef TALUS_KOKKOS_ONLY
-  MPI_Finalize();
-#endif
   return rc;
 }

@@ -25,6 +25,9 @@ void run_schema(Schema& s) {
   s.num("run/progress_every", 2.0, "wall-clock seconds between progress lines", 0.0, 1e6);
   s.integer("run/export_contact_step", -1,
             "write the contact problem of this step in FCLIB layout (-1: none)", -1, 2147483647);
+  s.integer("run/export_window_step", -1,
+            "write the grains' state after this step as window.txt, the input of perf/bench_window "
+            "on any backend (-1: none)", -1, 2147483647);
   s.flag("run/plot", false, "run talus plot on the output folder at the end");
   s.integer("run/max_steps", 0, "stop with a checkpoint after this many steps of this invocation, 0 for no limit",
             0, 2147483647);

@@ -13,6 +13,8 @@
 #include <sstream>
 
 #include "core/comm.hpp"
+#include "grains/window.hpp"
+#include "io/atomic.hpp"
 #include "io/fclib.hpp"
 #include "io/h5.hpp"
 #include "sim/diagnostics.hpp"
@@ -39,7 +41,7 @@ Simulation::Simulation(const Deck& d, Output& o)
     : deck(d), out(o), engine(engine_settings(d)), dt(d.num("nscd/dt")),
       max_grain_speed_(d.num("run/max_grain_speed")), max_overlap_(d.num("run/max_overlap")),
       max_energy_gain_(d.num("run/max_energy_gain")),
-      export_step_(d.integer("run/export_contact_step")) {
+      export_step_(d.integer("run/export_contact_step")), window_step_(d.integer("run/export_window_step")) {
   wall_start_ = wall_last_progress_ = wall_now();
   base_columns_ = {"time",     "step",   "stage",   "ep",          "ekx",     "eky",     "ekr",
                    "iterations", "error", "contacts", "colours", "penetration", "substeps", "overlap", "splits", "unconverged", "ed"};
@@ -261,6 +263,7 @@ void Simulation::grain_step() {
   last = engine.step(dt);
   time += dt;
   ++step;
+  if (step == window_step_ && out.writer()) write_atomic(out.path("window.txt"), window_text(engine, dt));
   total_iterations += last.total_iterations;
   total_steps_solved += last.substeps;
   max_iterations_seen = std::max(max_iterations_seen, last.nscd.iterations);

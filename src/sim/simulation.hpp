@@ -147,6 +147,7 @@ class Simulation {
   OverlapAt deepest_contact() const;  // of the last sub-step
   double max_grain_speed_, max_overlap_, max_energy_gain_;  // its limits (run/), read once
   long export_step_;                      // run/export_contact_step
+  long window_step_;                      // run/export_window_step
   std::unique_ptr<Stepper> stepper_ = std::make_unique<DryStepper>();
   // The stepper's part of the checkpoint: Simulation::checkpoint() (src/io/snapshot.cpp) calls it.
   std::function<void(h5::File*)> on_checkpoint = [this](h5::File* f) { stepper_->save(f); };

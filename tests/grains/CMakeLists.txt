@@ -17,3 +17,9 @@ add_test(NAME fclib_export_cli
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fclib_cli.py $<TARGET_FILE:talus>
                  ${CMAKE_SOURCE_DIR}/inputs/validation/stack.yaml ${CMAKE_CURRENT_BINARY_DIR}/out/fclib_export_cli)
 set_tests_properties(fclib_export_cli PROPERTIES LABELS "physics" ENVIRONMENT "${TALUS_TEST_ENV}")
+# A run's window for perf/bench_window (run/export_window_step): read back bit for bit,
+# stepped the same on 1 and 2 threads, a cut one refused.
+add_test(NAME window_export_cli
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/window_cli.py $<TARGET_FILE:talus> $<TARGET_FILE:bench_window>
+                 ${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_column.yaml ${CMAKE_CURRENT_BINARY_DIR}/out/window_export_cli)
+set_tests_properties(window_export_cli PROPERTIES LABELS "unit" ENVIRONMENT "${TALUS_TEST_ENV}")
