@@ -50,7 +50,7 @@ export NVCC_WRAPPER_DEFAULT_COMPILER=g++-11
 SRC="$CACHE_ROOT/src/trilinos-13.2.0/packages/kokkos"
 if [ ! -f "$SRC/CMakeLists.txt" ]; then
   TARBALL=$(ls "$CACHE_ROOT"/src/trilinos_13.2.0*.orig.tar.* 2>/dev/null | head -1 || true)
-  [ -n "$TARBALL" ] || die "no Trilinos source under $CACHE_ROOT/src (bash cmake/bootstrap.sh fetches it)"
+  [ -n "$TARBALL" ] || unavailable "no Trilinos source under $CACHE_ROOT/src (bash cmake/bootstrap.sh fetches it)"
   log "unpacking Kokkos from $(basename "$TARBALL")"
   mkdir -p "$CACHE_ROOT/src/trilinos-13.2.0"
   tar -xf "$TARBALL" -C "$CACHE_ROOT/src/trilinos-13.2.0" --strip-components=1 --wildcards '*/packages/kokkos/*'
