@@ -33,13 +33,9 @@ add_custom_target(talus_version COMMAND ${CMAKE_COMMAND} ${_version_args}
 
 set(TALUS_WARNINGS -Wall -Wextra)
 
-# src/ by module (app, core, grains, fluid, coupling, sim, scenes, io; docs/architecture.md).
-file(GLOB_RECURSE TALUS_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(REMOVE_ITEM TALUS_CORE_SOURCES ${CMAKE_SOURCE_DIR}/src/app/main.cpp)
 # What every talus object needs (headers, libraries, definitions).
 add_library(talus_deps INTERFACE)
-target_include_directories(talus_deps INTERFACE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}
-                           ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(talus_deps INTERFACE ${CMAKE_BINARY_DIR}/generated)
 target_include_directories(talus_deps SYSTEM INTERFACE ${Trilinos_INCLUDE_DIRS} ${Trilinos_TPL_INCLUDE_DIRS}
                            ${HDF5_C_INCLUDE_DIRS} ${GMSH_INCLUDE_DIR})
 target_link_libraries(talus_deps INTERFACE ${Trilinos_LIBRARIES} ${Trilinos_TPL_LIBRARIES} Kokkos::kokkos
@@ -53,16 +49,51 @@ if(TALUS_SANITIZE)
                          -fno-sanitize-recover=undefined)
   target_link_options(talus_deps INTERFACE -fsanitize=address,undefined)
 endif()
-# An object library, not a static one: modules register their deck checks at static
-# initialisation, and a static archive would drop a unit nothing references (its checks with
-# it), so a test binary could validate decks less than talus does.
-add_library(talus_core OBJECT ${TALUS_CORE_SOURCES})
-add_dependencies(talus_core talus_version)
-target_link_libraries(talus_core PUBLIC talus_deps)
-target_compile_options(talus_core PRIVATE ${TALUS_WARNINGS})
+# src/ by module, lowest layer first (docs/architecture.md; tools/include_graph.py and its test
+# check the same order). Each module is an object library compiled against a view of the tree
+# (symlinks in layers/<module>) that holds only its own layer and those below it, and the
+# kernels/ of those layers: an #include that runs back up does not compile.
+set(TALUS_MODULES core grains io fluid sim coupling scenes app)
+set(_layers "")
+set(_below "")
+set(_kernel_layers types.hpp common)
+set(TALUS_OBJECTS "")
+foreach(m ${TALUS_MODULES})
+  set(_view ${CMAKE_BINARY_DIR}/layers/${m})
+  file(REMOVE_RECURSE ${_view})
+  file(MAKE_DIRECTORY ${_view}/kernels)
+  list(APPEND _layers ${m})
+  if(EXISTS ${CMAKE_SOURCE_DIR}/kernels/${m})
+    list(APPEND _kernel_layers ${m})
+  endif()
+  foreach(l ${_layers})
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src/${l} ${_view}/${l} SYMBOLIC)
+  endforeach()
+  foreach(k ${_kernel_layers})
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/kernels/${k} ${_view}/kernels/${k} SYMBOLIC)
+  endforeach()
+  file(GLOB_RECURSE _sources CONFIGURE_DEPENDS src/${m}/*.cpp)
+  list(REMOVE_ITEM _sources ${CMAKE_SOURCE_DIR}/src/app/main.cpp)
+  # Object libraries, not static ones: modules register their deck keys and checks at static
+  # initialisation, and a static archive would drop a unit nothing references (its checks
+  # with it), so a test binary could validate decks less than talus does.
+  add_library(talus_${m} OBJECT ${_sources})
+  add_dependencies(talus_${m} talus_version)
+  target_include_directories(talus_${m} PRIVATE ${_view})
+  target_link_libraries(talus_${m} PUBLIC talus_deps ${_below})
+  target_compile_options(talus_${m} PRIVATE ${TALUS_WARNINGS})
+  set(_below talus_${m})
+  list(APPEND TALUS_OBJECTS $<TARGET_OBJECTS:talus_${m}>)
+endforeach()
+# Every module's objects, with the whole tree to include: what the program, the tests and
+# the benchmarks link.
+add_library(talus_lib INTERFACE)
+target_sources(talus_lib INTERFACE ${TALUS_OBJECTS})
+target_include_directories(talus_lib INTERFACE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR})
+target_link_libraries(talus_lib INTERFACE talus_app)
 
 add_executable(talus src/app/main.cpp)
-target_link_libraries(talus PRIVATE talus_core)
+target_link_libraries(talus PRIVATE talus_lib)
 target_compile_options(talus PRIVATE ${TALUS_WARNINGS})
 # An installed talus finds Trilinos, HDF5 and gmsh where it was linked against them.
 set_target_properties(talus PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)

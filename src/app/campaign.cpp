@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "core/comm.hpp"
+#include "core/exit_code.hpp"
 #include "scenes/column/column.hpp"
 #include "sim/simulation.hpp"
 
@@ -81,9 +82,9 @@ int run_job(const Campaign& c, const std::vector<int>& job, const RunOptions& ba
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (run_rank() == 0)
       std::cout << "[" << c.kind << "] group " << group << ": " << c.runs[r].name << " "
-                << (rc == 0 ? "done" : rc == 3 ? "interrupted" : "FAILED") << " (" << s << " s)" << std::endl;
+                << (rc == 0 ? "done" : rc == kExitInterrupted ? "interrupted" : "FAILED") << " (" << s << " s)" << std::endl;
     worst = std::max(worst, rc);
-    if (rc == 3 || interrupted()) return 3;
+    if (rc == kExitInterrupted || interrupted()) return kExitInterrupted;
   }
   return worst;
 }
@@ -124,7 +125,7 @@ int run_distributed(const Campaign& c, const std::vector<std::vector<int>>& jobs
       if (next >= njobs) break;
       const int rc = run_job(c, jobs[order[next]], base, groups > 1, group);
       worst = std::max(worst, rc);
-      stop = rc == 3;
+      stop = rc == kExitInterrupted;
     }
   }
   MPI_Barrier(MPI_COMM_WORLD);

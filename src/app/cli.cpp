@@ -3,7 +3,8 @@
 // 3 interrupted by a signal with a checkpoint written (resume with `talus run`).
 #include "app/cli.hpp"
 #include "core/comm.hpp"
-#include "core/model.hpp"
+#include "core/exit_code.hpp"
+#include "core/sections.hpp"
 
 #include <mpi.h>
 
@@ -50,7 +51,7 @@ const char* kUsage =
 
 int usage_error(const std::string& msg) {
   std::cerr << "talus: " << msg << "\n" << kUsage;
-  return 2;
+  return kExitBadInput;
 }
 
 }  // namespace

@@ -14,11 +14,13 @@
 #include <vector>
 
 #include "app/cli.hpp"
+#include "core/built.hpp"
 #include "core/comm.hpp"
-#include "kernels/types.hpp"
-#include "sim/diagnostics.hpp"
-#include "core/model.hpp"
+#include "core/sections.hpp"
 #include "io/dir_lock.hpp"
+#include "kernels/types.hpp"
+#include "scenes/scenes.hpp"
+#include "sim/diagnostics.hpp"
 #include "sim/simulation.hpp"
 
 namespace talus {
@@ -201,7 +203,7 @@ int run_deck(const Deck& deck, const RunOptions& opt) {
       return 1;
     }
     summarise_engine(sim);
-    if (rc == 3) out.summary().set("status", "interrupted");
+    if (rc == kExitInterrupted) out.summary().set("status", "interrupted");
   }
   report_built(out);
   double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -19,12 +19,4 @@ struct RunOptions {
 int run_deck(const Deck& deck, const RunOptions& opt);
 int run_plot(const std::string& dir);
 
-class Simulation;
-// Scene kinds (scene/kind).
-int run_bodies(Simulation& sim, bool restart);
-int run_column(Simulation& sim, bool restart);
-namespace fluid {
-void run_case(const Deck& deck, Output& out);
-}
-
 }  // namespace talus

@@ -1,6 +1,6 @@
 #pragma once
 // What a run has built, counted by the builders themselves (a grain engine, a mesh, a fluid
-// solver, a coupler): no dependency, so any module counts itself (core/model.hpp reports).
+// solver, a coupler): no dependency, so any module counts itself (io/output.hpp reports them).
 namespace talus {
 
 struct Built {

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/built.hpp"
+
 namespace talus {
 
 namespace {
@@ -95,6 +97,18 @@ void Output::flush() {
   if (!series_.names().empty()) write("series.csv", series_.csv());
   write("summary.json", summary_.json());
   write("log.txt", log_);
+}
+
+void report_built(Output& out) {
+  const Built& b = built();
+  auto& s = out.summary();
+  s.set("model.grain_engines", double(b.grain_engines));
+  s.set("model.meshes", double(b.meshes));
+  s.set("model.fluid_solvers", double(b.fluid_solvers));
+  s.set("model.couplers", double(b.couplers));
+  out.log("built: " + std::to_string(b.grain_engines) + " grain engine(s), " + std::to_string(b.meshes) +
+          " mesh(es), " + std::to_string(b.fluid_solvers) + " fluid solver(s), " + std::to_string(b.couplers) +
+          " coupler(s)");
 }
 
 }  // namespace talus

@@ -62,4 +62,8 @@ class Output {
   Series series_;
 };
 
+// What the run built (core/built.hpp's counters): "built: ..." in the log and model.* in
+// summary.json, so a dry deck shows no mesh, no fluid solver and no coupler.
+void report_built(Output& out);
+
 }  // namespace talus

@@ -1,5 +1,5 @@
 #pragma once
-// XDMF text for snapshots (grains: io/snapshot.cpp, fluid: fluid/fluid_output.cpp):
+// XDMF text for snapshots (grains: sim/snapshot.cpp, fluid: fluid/fluid_output.cpp):
 // the items of a grid and the temporal collection ParaView opens.
 #include <string>
 

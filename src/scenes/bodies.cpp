@@ -1,8 +1,8 @@
 // scene/kind: bodies — explicit bodies and walls from the deck (validation scenes).
 #include <cmath>
 
-#include "app/run.hpp"
-#include "core/model.hpp"
+#include "core/sections.hpp"
+#include "scenes/scenes.hpp"
 #include "sim/simulation.hpp"
 
 namespace talus {
@@ -60,7 +60,7 @@ int run_bodies(Simulation& sim, bool restart) {
       if (remove_at[k] >= 0 && remove_at[k] > sim.time + 0.5 * sim.dt) next = std::min(next, remove_at[k]);
     for (size_t k = 0; k < segs.size(); ++k)
       if (remove_at[k] >= 0 && remove_at[k] <= sim.time + 0.5 * sim.dt) sim.engine.set_segment_active(int(k), false);
-    if (sim.advance(next) == Simulation::Result::Interrupted) return 3;
+    if (sim.advance(next) == Simulation::Result::Interrupted) return kExitInterrupted;
   }
   sim.write_series_row();
   auto q = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim.engine.bodies.q);
@@ -70,7 +70,7 @@ int run_bodies(Simulation& sim, bool restart) {
     s.set_array("body." + names[k] + ".position", {q(k, 0), q(k, 1), q(k, 2)});
     s.set_array("body." + names[k] + ".velocity", {v(k, 0), v(k, 1), v(k, 2)});
   }
-  sim.snapshot();
+  sim.write_grain_snapshot();
   return 0;
 }
 

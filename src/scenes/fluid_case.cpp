@@ -10,9 +10,10 @@
 #include <stdexcept>
 
 #include "core/comm.hpp"
-#include "core/model.hpp"
+#include "core/sections.hpp"
 #include "fluid/fluid_output.hpp"
 #include "kernels/fluid/p1.hpp"
+#include "scenes/scenes.hpp"
 
 namespace talus::fluid {
 

@@ -58,7 +58,7 @@ void Simulation::start() {
 }
 
 void Simulation::write_snapshots() {
-  snapshot();
+  write_grain_snapshot();
   stepper_->snapshot(time);
 }
 

@@ -45,8 +45,8 @@ class Simulation {
   void grain_step();
 
   void start();                       // first series row and snapshot at the current time
-  void snapshot();                    // HDF5 + XDMF
-  void write_snapshots();             // snapshot() and the stepper's (the fluid's)
+  void write_grain_snapshot();        // the grains' HDF5 + XDMF (sim/snapshot.cpp)
+  void write_snapshots();             // the grains' and the stepper's (the fluid's)
   void checkpoint();                  // out/checkpoint.h5, atomically
   bool restore();                     // from out/checkpoint.h5; false if none
   void write_series_row();
@@ -149,7 +149,7 @@ class Simulation {
   long export_step_;                      // run/export_contact_step
   long window_step_;                      // run/export_window_step
   std::unique_ptr<Stepper> stepper_ = std::make_unique<DryStepper>();
-  // The stepper's part of the checkpoint: Simulation::checkpoint() (src/io/snapshot.cpp) calls it.
+  // The stepper's part of the checkpoint: Simulation::checkpoint() (src/sim/checkpoint.cpp) calls it.
   std::function<void(h5::File*)> on_checkpoint = [this](h5::File* f) { stepper_->save(f); };
   int snapshot_index_ = 0;
   double next_snapshot_ = 0;

@@ -2,7 +2,7 @@
 # at least one of them inside a write (--min-mid-write, default 1)
 # (kill_restart.py says what each kill must leave behind).
 add_executable(h5_readable h5_readable.cpp)
-target_link_libraries(h5_readable PRIVATE talus_core)
+target_link_libraries(h5_readable PRIVATE talus_lib)
 add_test(NAME faults_kill_restart
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kill_restart.py --talus $<TARGET_FILE:talus>
                  --checker $<TARGET_FILE:h5_readable> --deck ${CMAKE_SOURCE_DIR}/tests/decks_ok/tiny_column.yaml

@@ -2,7 +2,7 @@
 # decks, loaded and validated in process. The short campaign runs with the unit tests; the
 # corpus of inputs that once broke the contract is replayed as a regression.
 add_executable(deck_fuzz deck_fuzz.cpp)
-target_link_libraries(deck_fuzz PRIVATE talus_core)
+target_link_libraries(deck_fuzz PRIVATE talus_lib)
 file(GLOB_RECURSE TALUS_FUZZ_SEEDS ${CMAKE_SOURCE_DIR}/inputs/*.yaml ${CMAKE_SOURCE_DIR}/tests/decks/good/*.yaml)
 list(FILTER TALUS_FUZZ_SEEDS EXCLUDE REGEX "/inputs/study/")  # study descriptions, not decks (tests/study)
 add_test(NAME deck_fuzz_short COMMAND deck_fuzz --iterations 10000 --seed 1 ${TALUS_FUZZ_SEEDS})
@@ -28,7 +28,7 @@ add_test(NAME deck_fuzz_corpus COMMAND deck_fuzz --replay ${TALUS_FUZZ_CORPUS})
 set_tests_properties(deck_fuzz_corpus PROPERTIES LABELS unit ENVIRONMENT "${TALUS_TEST_ENV}")
 
 # The same fuzzer with the deck reader and validator built under AddressSanitizer and
-# UBSan (the rest of talus_core and Trilinos are linked uninstrumented): a memory error or
+# UBSan (the rest of talus and Trilinos are linked uninstrumented): a memory error or
 # undefined behaviour in the code that reads untrusted text aborts the test.
 include(CheckCXXSourceCompiles)
 set(CMAKE_REQUIRED_FLAGS "-fsanitize=address,undefined")
@@ -39,11 +39,12 @@ unset(CMAKE_REQUIRED_LINK_OPTIONS)
 if(TALUS_HAVE_SANITIZERS)
   set(_deck_sources ${CMAKE_SOURCE_DIR}/src/core/deck.cpp ${CMAKE_SOURCE_DIR}/src/core/schema.cpp
       ${CMAKE_SOURCE_DIR}/src/core/presets.cpp ${CMAKE_SOURCE_DIR}/src/fluid/fluid_schema.cpp)
-  # talus_core's objects but its own (instrumented) builds of the deck sources.
+  # talus' objects but its own (instrumented) builds of the deck sources.
   set(_deck_objects "/(deck|schema|presets|fluid_schema)\\.cpp\\.o$")
   add_executable(deck_fuzz_asan deck_fuzz.cpp ${_deck_sources}
-                 "$<FILTER:$<TARGET_OBJECTS:talus_core>,EXCLUDE,${_deck_objects}>")
+                 "$<FILTER:${TALUS_OBJECTS},EXCLUDE,${_deck_objects}>")
   target_link_libraries(deck_fuzz_asan PRIVATE talus_deps)
+  target_include_directories(deck_fuzz_asan PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR})
   target_compile_options(deck_fuzz_asan PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=undefined)
   target_link_options(deck_fuzz_asan PRIVATE -fsanitize=address,undefined)

@@ -100,7 +100,7 @@ def write_snapshot(path, time, cxyz, ang, vel, nd, d):
 
 
 def xdmf_grid(name, time, nd):
-    """One temporal entry, as src/io/snapshot.cpp writes it (time with 6 significant digits)."""
+    """One temporal entry, as src/sim/snapshot.cpp writes it (time with 6 significant digits)."""
     def item(ds, cols):
         dims = f"{nd} {cols}" if cols > 1 else f"{nd}"
         return f'<DataItem Dimensions="{dims}" NumberType="Float" Precision="8" Format="HDF">{name}:{ds}</DataItem>'

@@ -9,9 +9,9 @@
 #include <memory>
 #include <string>
 
-#include "app/run.hpp"
-#include "core/model.hpp"
+#include "core/sections.hpp"
 #include "scenes/column/column.hpp"
+#include "scenes/scenes.hpp"
 
 namespace talus {
 

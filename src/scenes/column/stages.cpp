@@ -8,6 +8,7 @@
 #include <memory>
 #include <sstream>
 
+#include "core/exit_code.hpp"
 #include "coupling/immersed_stepper.hpp"
 #include "io/atomic.hpp"
 #include "io/h5.hpp"
@@ -401,7 +402,7 @@ int run_stages(ColumnRun& run, bool resumed) {
     run.iterations0 = sim.total_iterations;
     run.wall0 = sim.stepping_seconds;
     run.result = sim.advance(stage.limit(run), [&] { return stage.done(run); });
-    if (run.result == Simulation::Result::Interrupted) return 3;
+    if (run.result == Simulation::Result::Interrupted) return kExitInterrupted;
     stage.leave(run);
     if (i == stage_index("settle_free") && layers(run) > 1 && !whole_column(run)) {
       // The next layer's deposit, or after the last one the whole column's free settling,

@@ -10,7 +10,7 @@
 
 namespace talus {
 
-void Simulation::snapshot() {
+void Simulation::write_grain_snapshot() {
   if (!out.writer()) return;
   const auto hd = host_copy(engine.disks);
   const auto hb = host_copy(engine.bodies);

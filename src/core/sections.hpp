@@ -1,18 +1,12 @@
 #pragma once
-// What a run models: each scene builds only what it needs (docs/scenes.md). The
-// builders count themselves here, so summary.json and the log say what was built
-// (a dry deck: no mesh, no fluid solver, no coupling; a fluid-only deck: no grain engine).
+// The deck sections each scene kind reads: a section a deck sets for a scene that does not
+// read it is reported, not silently ignored (docs/scenes.md).
 #include <string>
 #include <vector>
 
-#include "core/built.hpp"
 #include "core/deck.hpp"
-#include "io/output.hpp"
 
 namespace talus {
-
-// "built: ..." in the log and model.* in summary.json.
-void report_built(Output& out);
 
 // The sections a scene kind does not read (besides run/ and scene/kind), registered by the
 // scene's own unit. Returns true, for the registrar's initialiser.

@@ -1,21 +1,9 @@
-// What a run models (see model.hpp).
-#include "core/model.hpp"
+// The sections each scene kind reads (see sections.hpp).
+#include "core/sections.hpp"
 
 #include <map>
 
 namespace talus {
-
-void report_built(Output& out) {
-  const Built& b = built();
-  auto& s = out.summary();
-  s.set("model.grain_engines", double(b.grain_engines));
-  s.set("model.meshes", double(b.meshes));
-  s.set("model.fluid_solvers", double(b.fluid_solvers));
-  s.set("model.couplers", double(b.couplers));
-  out.log("built: " + std::to_string(b.grain_engines) + " grain engine(s), " + std::to_string(b.meshes) +
-          " mesh(es), " + std::to_string(b.fluid_solvers) + " fluid solver(s), " + std::to_string(b.couplers) +
-          " coupler(s)");
-}
 
 namespace {
 
