@@ -137,6 +137,9 @@ void remove_fallen(Simulation& sim, double y_out, std::vector<double>& x_ref, st
 
 // --- stages.cpp
 
+// Simulation::stage: the column's stages in order (checkpoints and the series store it).
+enum ColumnStage : int { kDeposit = 0, kSettleFrozen = 1, kSettleFree = 2, kCollapse = 3, kStageCount = 4 };
+
 // Simulation::stage_marks: the scalars the stages keep across a restart, by index (the
 // checkpoint stores them in this order).
 enum StageMark {
@@ -174,15 +177,20 @@ struct ColumnRun {
   Simulation::Result result = Simulation::Result::Reached;
 };
 
-// Simulation::stage of the stage named deposit, settle_frozen, settle_free or collapse.
-int stage_index(const std::string& name);
 // A restart inside a layered preparation: the grains parked under its fixed layer, from
 // the run's layers_parked.h5.
 void load_parked(ColumnRun& run);
-// Runs the stages from sim.stage on (`resumed`: from a checkpoint written inside it);
-// 3 if interrupted, else 0.
-int run_stages(ColumnRun& run, bool resumed);
-// The fluid of an immersed collapse, from release_step on, in the simulation's stepper.
-void couple_fluid(ColumnRun& run, long release_step);
+// The collapse's stepper, made here only: the immersed one (the fluid from release_step on,
+// run.fluid pointing into it), the dry one removing fallen grains (column/open_end), or the
+// simulation's plain dry one.
+void install_collapse_stepper(ColumnRun& run, long release_step);
+
+// --- scene.cpp
+
+// Where a run starts: a checkpoint (`restart`), the cached sample (column/reuse_sample) at
+// the collapse, or a fresh deposit. True when a checkpoint was resumed.
+bool start_column(ColumnRun& run, bool restart);
+// The preparation's friction, step and solver settings; the collapse's are kept in `run`.
+void use_preparation_settings(ColumnRun& run);
 
 }  // namespace talus

@@ -96,7 +96,7 @@ void record_column_series(ColumnRun& run) {
   if (immersed) sim.extra_columns.push_back("ekf");
   sim.extra_values = [&run, immersed]() -> std::vector<double> {
     const Simulation& sim = run.sim;
-    const bool collapse = sim.stage == stage_index("collapse");
+    const bool collapse = sim.stage == kCollapse;
     auto s = host_state(sim.engine);
     std::vector<char> mask(s.bx.size(), 0);
     int moving = 0;
@@ -121,7 +121,7 @@ std::pair<double, double> front_times(const Series& ser, double t_release, doubl
   size_t ct = col_of("time"), cf = col_of("front"), cs = col_of("stage");
   std::vector<double> t, L;
   for (size_t i = 0; i < ser.rows(); ++i)
-    if (ser.row_at(i)[cs] == stage_index("collapse")) {
+    if (ser.row_at(i)[cs] == kCollapse) {
       t.push_back(ser.row_at(i)[ct] - t_release);
       L.push_back(ser.row_at(i)[cf]);
     }

@@ -1,7 +1,7 @@
-// scene/kind: column — the paper's sample generation and collapse as named stages
-// (stages.cpp): deposit artificial disks -> replace by grains -> settle (rotation frozen)
-// -> settle (free) -> release the gate -> collapse until rest. Samples are saved and
-// reused, so dry and immersed runs start from identical columns.
+// scene/kind: column — its deck checks and where a run starts (run_column, in stages.cpp,
+// runs it: deposit artificial disks -> replace by grains -> settle (rotation frozen) ->
+// settle (free) -> release the gate -> collapse until rest). Samples are saved and reused,
+// so dry and immersed runs start from identical columns.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -74,6 +74,8 @@ void check_column_size(const Deck& deck) {
 [[maybe_unused]] const bool registered = register_deck_check("column", check_immersed_column);
 [[maybe_unused]] const bool unread = register_unread_sections("column", {"scene/bodies", "scene/walls"});
 
+}  // namespace
+
 // Where the run starts: a checkpoint (--restart), the cached sample (column/reuse_sample)
 // ready for the release, or a fresh deposit. True when a checkpoint was resumed.
 bool start_column(ColumnRun& run, bool restart) {
@@ -95,7 +97,7 @@ bool start_column(ColumnRun& run, bool restart) {
     auto grains = load_sample(run.sample_path, deck.num("physics/density"));
     lattice_of_disks(deck, run.col);
     sim.engine.build(grains, box(run.col));
-    sim.stage = stage_index("collapse");
+    sim.stage = kCollapse;
     out.log("reusing sample " + run.sample_path);
     if (!load_sample_state(run.sample_path, sim.engine))
       out.log("the sample holds positions only (made by a talus before 2026-12-16): released from rest, so this "
@@ -104,7 +106,7 @@ bool start_column(ColumnRun& run, bool restart) {
     if (deck.flag("column/reuse_sample")) out.log("making the sample (it will be cached as " + run.sample_path + ")");
     auto lattice = lattice_of_disks(deck, run.col);  // sets the wall height: before box()
     sim.engine.build(lattice, box(run.col));
-    sim.stage = stage_index("deposit");
+    sim.stage = kDeposit;
     sim.stage_marks[kStageStart] = 0;
     sim.start();
   }
@@ -135,27 +137,6 @@ void use_preparation_settings(ColumnRun& run) {
     // sample (porosity 0.199 -> 0.205-0.213) and let its brick wall fall (docs/validation.md).
     es.legacy();
   }
-}
-
-}  // namespace
-
-int run_column(Simulation& sim, bool restart) {
-  ColumnRun run(sim, draw_column(sim.deck));
-  run.sample_path = sim.deck.text("column/sample_dir") + "/sample_" + sample_key(sim.deck) + ".h5";
-  if (sim.stage_marks.size() < kStageMarks) sim.stage_marks.resize(kStageMarks, 0.0);
-  // The series hook and the stepper point into this run: reset on every way out of it.
-  struct Reset {
-    Simulation& s;
-    ~Reset() {
-      s.extra_values = nullptr;
-      s.set_stepper(std::make_unique<DryStepper>());
-    }
-  } reset{sim};
-  record_column_series(run);
-  const bool resumed = start_column(run, restart);
-  if (!(resumed && sim.stage == stage_index("collapse"))) use_preparation_settings(run);
-  if (resumed && sim.stage < stage_index("collapse")) load_parked(run);
-  return run_stages(run, resumed);
 }
 
 }  // namespace talus

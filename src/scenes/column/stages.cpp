@@ -1,6 +1,6 @@
-// The column's stages, run in order from the one a run starts in: each has an entry
-// action (every time it runs, a resume inside it included), an end condition with a time
-// limit, and an exit action once either is reached (not when interrupted).
+// The column's run (run_column, at the end: its table of contents) and its stages: each has
+// an entry action (every time it runs, a resume inside it included), an end condition with
+// a time limit, and an exit action once either is reached (not when interrupted).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -111,7 +111,7 @@ void rebuild(ColumnRun& run, const std::vector<BodySpec>& bodies) {
   e.set_friction(mu_prep, mu_prep);
 }
 std::string layer_text(const ColumnRun& run) {
-  if (run.sim.stage >= stage_index("collapse")) return "";
+  if (run.sim.stage >= kCollapse) return "";
   if (whole_column(run)) return " (the whole column)";
   return layers(run) > 1 ? " (layer " + std::to_string(layer(run) + 1) + " of " + std::to_string(layers(run)) + ")" : "";
 }
@@ -275,8 +275,8 @@ void release(ColumnRun& run) {
                 std::to_string(relief.before / col.d) + " d -> " + std::to_string(relief.after / col.d) + " d)");
   sim.stage_marks[kRelease] = sim.time;
   sim.stage_marks[kStageStart] = sim.time;
-  if (sim.deck.has("fluid")) {
-    couple_fluid(run, sim.step);
+  install_collapse_stepper(run, sim.step);
+  if (run.fluid) {
     // The sample's impulses hold its dry weight, the grains in water weigh g*/g of it.
     // Warm-started with the dry ones, the first solves stopped at their first check and
     // pushed the pile up (E_p +5e-4 J/m in 3 ms at a = 0.125, docs/coupling.md).
@@ -300,8 +300,10 @@ void resume_collapse(ColumnRun& run) {
     if (!ImmersedFluid::in_checkpoint(f))  // written before the fluid was checkpointed
       throw DeckError("--restart: " + sim.out.path("checkpoint.h5") +
                       " is of an immersed collapse but holds no fluid state (an older talus): rerun the deck");
-    couple_fluid(run, 0);
+    install_collapse_stepper(run, 0);
     run.fluid->restore(f);
+  } else {
+    install_collapse_stepper(run, 0);
   }
   if (!std::filesystem::exists(sim.out.path("sample.h5")))
     throw std::runtime_error("restart in the collapse needs " + sim.out.path("sample.h5") +
@@ -326,11 +328,6 @@ void enter_collapse(ColumnRun& run, bool resumed) {
   const double rho = sim.deck.num("physics/density");
   run.g_star = run.fluid ? g * (rho - run.fluid->density()) / rho : g;
   run.tau = std::sqrt(2 * sim.stage_marks[kH0] / run.g_star);
-  if (sim.deck.flag("column/open_end")) {
-    auto dry = std::make_unique<DryStepper>();
-    dry->remove_fallen = [&run] { remove_fallen(run.sim, -2 * run.col.mean_length, run.x_release, run.y_release); };
-    sim.set_stepper(std::move(dry));
-  }
 }
 void leave_collapse(ColumnRun& run) {
   Simulation& sim = run.sim;
@@ -342,7 +339,7 @@ void leave_collapse(ColumnRun& run) {
               ", Hf/H0 = " + std::to_string(ro.Hf / sim.stage_marks[kH0]) + ", t_f/tau = " + std::to_string(t_f / run.tau));
 }
 
-struct ColumnStage {
+struct StageActions {
   const char* name;
   void (*enter)(ColumnRun&, bool resumed);  // `resumed`: from a checkpoint inside the stage
   bool (*done)(ColumnRun&);                 // the end condition, asked at every series row
@@ -350,22 +347,70 @@ struct ColumnStage {
   void (*leave)(ColumnRun&);
 };
 
-// Simulation::stage is the index in this table: checkpoints and the series' stage column
+// By ColumnStage, the index Simulation::stage holds: checkpoints and the series' stage column
 // store it, so the order is part of their format.
-const ColumnStage kStages[] = {
+const StageActions kStages[] = {
     {"deposit", enter_deposit, settled, settle_limit, leave_deposit},
     {"settle_frozen", enter_settle_frozen, settled, settle_limit, leave_settle_frozen},
     {"settle_free", enter_settle_free, settled, settle_limit, leave_settle_free},
     {"collapse", enter_collapse, at_rest, collapse_limit, leave_collapse},
 };
+static_assert(std::size(kStages) == kStageCount);
+
+// The stages one invocation runs, from the one it starts in (sim.stage, resumed from a
+// checkpoint inside it or entered afresh); those before it in its layer were done before.
+class Stages {
+ public:
+  Stages(ColumnRun& run, bool resumed) : run_(run), from_(run.sim.stage), inside_(resumed) {}
+  // Runs stage s from its entry to its exit action; false when a signal interrupted it.
+  bool run(ColumnStage s) {
+    if (s < from_) return true;
+    Simulation& sim = run_.sim;
+    const StageActions& stage = kStages[s];
+    // The first stage run keeps its start (the fresh deposit's, the release's, or the checkpoint's).
+    if (!first_) sim.stage_marks[kStageStart] = sim.time;
+    sim.stage = s;
+    sim.stage_name = stage.name + layer_text(run_);  // "deposit (layer 2 of 32)"
+    stage.enter(run_, inside_);
+    from_ = kDeposit;
+    first_ = inside_ = false;
+    run_.steps0 = sim.step;
+    run_.solves0 = sim.total_steps_solved;
+    run_.iterations0 = sim.total_iterations;
+    run_.wall0 = sim.stepping_seconds;
+    run_.result = sim.advance(stage.limit(run_), [&] { return stage.done(run_); });
+    if (run_.result == Simulation::Result::Interrupted) return false;
+    stage.leave(run_);
+    return true;
+  }
+
+ private:
+  ColumnRun& run_;
+  int from_;
+  bool inside_, first_ = true;
+};
+
+// A layered preparation's next layer; after its last, the whole column, none held fixed, its
+// contacts from their last forces times the growth of the mass above them.
+void next_layer(ColumnRun& run) {
+  Simulation& sim = run.sim;
+  sim.stage_marks[kLayer] += 1;
+  if (!whole_column(run)) return;
+  auto bodies = run.parked;
+  for (BodySpec& b : bodies) b.fixed = false;
+  auto above = settled_bodies(run, 0);
+  auto contacts = layer_contacts(run, above.size());
+  contacts.insert(contacts.end(), run.settled_contacts.begin(), run.settled_contacts.end());
+  bodies.insert(bodies.end(), above.begin(), above.end());
+  run.parked.clear();
+  run.settled_contacts.clear();
+  rebuild(run, bodies);
+  seed_layer_contacts(run, contacts, true);
+  sim.out.log("settle_free (the whole column): none held fixed; " + std::to_string(sim.engine.warm.n) +
+              " contacts start from their last forces times the growth of the mass above them");
+}
 
 }  // namespace
-
-int stage_index(const std::string& name) {
-  for (size_t i = 0; i < std::size(kStages); ++i)
-    if (name == kStages[i].name) return int(i);
-  throw std::logic_error("column: no stage " + name);
-}
 
 void load_parked(ColumnRun& run) {
   run.parked.clear();
@@ -388,49 +433,47 @@ void load_parked(ColumnRun& run) {
   }
 }
 
-int run_stages(ColumnRun& run, bool resumed) {
-  Simulation& sim = run.sim;
-  int first = sim.stage;
-  for (int i = first; i < int(std::size(kStages)); ++i) {
-    const ColumnStage& stage = kStages[i];
-    if (i > first) sim.stage_marks[kStageStart] = sim.time;  // entered from the previous stage
-    sim.stage = i;
-    sim.stage_name = stage.name + layer_text(run);  // "deposit (layer 2 of 32)"
-    if (stage.enter) stage.enter(run, resumed && i == first);
-    run.steps0 = sim.step;
-    run.solves0 = sim.total_steps_solved;
-    run.iterations0 = sim.total_iterations;
-    run.wall0 = sim.stepping_seconds;
-    run.result = sim.advance(stage.limit(run), [&] { return stage.done(run); });
-    if (run.result == Simulation::Result::Interrupted) return kExitInterrupted;
-    stage.leave(run);
-    if (i == stage_index("settle_free") && layers(run) > 1 && !whole_column(run)) {
-      // The next layer's deposit, or after the last one the whole column's free settling,
-      // none held fixed; every stage from here on is entered afresh.
-      sim.stage_marks[kLayer] += 1;
-      if (whole_column(run)) {
-        auto bodies = run.parked;
-        for (BodySpec& b : bodies) b.fixed = false;
-        auto above = settled_bodies(run, 0);
-        auto contacts = layer_contacts(run, above.size());
-        contacts.insert(contacts.end(), run.settled_contacts.begin(), run.settled_contacts.end());
-        bodies.insert(bodies.end(), above.begin(), above.end());
-        run.parked.clear();
-        run.settled_contacts.clear();
-        rebuild(run, bodies);
-        seed_layer_contacts(run, contacts, true);
-        sim.out.log("settle_free (the whole column): none held fixed; " + std::to_string(sim.engine.warm.n) +
-                    " contacts start from their last forces times the growth of the mass above them");
-      }
-      i = whole_column(run) ? stage_index("settle_free") - 1 : stage_index("deposit") - 1;
-      first = -1;
+int run_column(Simulation& sim, bool restart) {
+  ColumnRun run(sim, draw_column(sim.deck));
+  run.sample_path = sim.deck.text("column/sample_dir") + "/sample_" + sample_key(sim.deck) + ".h5";
+  if (sim.stage_marks.size() < kStageMarks) sim.stage_marks.resize(kStageMarks, 0.0);
+  // The series hook and the stepper point into this run: reset on every way out of it.
+  struct Reset {
+    Simulation& s;
+    ~Reset() {
+      s.extra_values = nullptr;
+      s.set_stepper(std::make_unique<DryStepper>());
     }
+  } reset{sim};
+  record_column_series(run);
+  // Start: from a checkpoint, the cached sample (at the collapse) or a fresh deposit. The
+  // sample is made in its own settings, and the release puts the collapse's back.
+  const bool resumed = start_column(run, restart);
+  if (!(resumed && sim.stage == kCollapse)) use_preparation_settings(run);
+  Stages stages(run, resumed);
+  if (sim.stage < kCollapse) {
+    // The sample: for each layer (one unless column/layer_height), deposit, settle with
+    // rotation frozen, settle free; then the whole column settles.
+    if (resumed) load_parked(run);
+    while (!whole_column(run)) {
+      if (!stages.run(kDeposit) || !stages.run(kSettleFrozen) || !stages.run(kSettleFree)) return kExitInterrupted;
+      if (layers(run) == 1) break;
+      next_layer(run);
+    }
+    if (whole_column(run) && !stages.run(kSettleFree)) return kExitInterrupted;
   }
-  return 0;
+  // The release and the collapse to rest.
+  return stages.run(kCollapse) ? kExitOk : kExitInterrupted;
 }
 
-void couple_fluid(ColumnRun& run, long release_step) {
+void install_collapse_stepper(ColumnRun& run, long release_step) {
   Simulation& sim = run.sim;
+  if (sim.deck.flag("column/open_end")) {
+    auto dry = std::make_unique<DryStepper>();
+    dry->remove_fallen = [&run] { remove_fallen(run.sim, -2 * run.col.mean_length, run.x_release, run.y_release); };
+    sim.set_stepper(std::move(dry));
+  }
+  if (!sim.deck.has("fluid")) return;
   auto stepper = std::make_unique<ImmersedStepper>(sim.deck, sim.out, run.col.floor_end, sim.stage_marks[kH0],
                                                    release_step);
   run.fluid = &stepper->fluid();
