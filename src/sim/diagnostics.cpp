@@ -35,15 +35,15 @@ HostState host_state(const Engine& e) {
   auto q = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.bodies.q);
   auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.bodies.v);
   for (int i = 0; i < e.disks.n; ++i) {
-    s.dx.push_back(x(i, 0));
-    s.dy.push_back(x(i, 1));
-    s.dr.push_back(r(i));
-    s.dbody.push_back(body(i));
+    s.disk_x.push_back(x(i, 0));
+    s.disk_y.push_back(x(i, 1));
+    s.disk_r.push_back(r(i));
+    s.disk_body.push_back(body(i));
   }
   for (int k = 0; k < e.bodies.n; ++k) {
-    s.bx.push_back(q(k, 0));
-    s.by.push_back(q(k, 1));
-    s.ang.push_back(q(k, 2));
+    s.body_x.push_back(q(k, 0));
+    s.body_y.push_back(q(k, 1));
+    s.body_angle.push_back(q(k, 2));
     s.speed.push_back(std::hypot(v(k, 0), v(k, 1)));
   }
   return s;

@@ -17,10 +17,10 @@ struct Energies {
 Energies energies(const Engine& e);  // E_p = -sum m g.x (zero at the origin)
 
 struct HostState {
-  std::vector<double> dx, dy, dr;   // disks
-  std::vector<int> dbody;
-  std::vector<double> bx, by, ang;  // bodies
-  std::vector<double> speed;        // body centre speed
+  std::vector<double> disk_x, disk_y, disk_r;
+  std::vector<int> disk_body;
+  std::vector<double> body_x, body_y, body_angle;
+  std::vector<double> speed;  // body centre speed
 };
 HostState host_state(const Engine& e);
 

@@ -25,12 +25,12 @@ double mean_height(const Engine& e) {
 }
 
 double front_position(const HostState& s, double w) {
-  if (s.bx.empty()) return 0;
-  double xmax = *std::max_element(s.bx.begin(), s.bx.end());
+  if (s.body_x.empty()) return 0;
+  double xmax = *std::max_element(s.body_x.begin(), s.body_x.end());
   int nb = std::max(1, int(std::ceil(std::max(xmax, 0.0) / w)) + 1);
   std::vector<int> count(nb, 0);
   auto bin_of = [&](double x) { return std::clamp(int(x / w), 0, nb - 1); };
-  for (double x : s.bx) count[bin_of(x)]++;
+  for (double x : s.body_x) count[bin_of(x)]++;
   int front = 0;
   for (int i = nb - 1; i >= 0; --i)
     if (count[i] >= 2 && (i == 0 || count[i - 1] > 0)) {
@@ -38,15 +38,15 @@ double front_position(const HostState& s, double w) {
       break;
     }
   double L = 0;
-  for (size_t i = 0; i < s.dx.size(); ++i)
-    if (bin_of(s.bx[s.dbody[i]]) <= front) L = std::max(L, s.dx[i] + s.dr[i]);
+  for (size_t i = 0; i < s.disk_x.size(); ++i)
+    if (bin_of(s.body_x[s.disk_body[i]]) <= front) L = std::max(L, s.disk_x[i] + s.disk_r[i]);
   return L;
 }
 
 double wall_height(const HostState& s, double width) {
   double h = 0;
-  for (size_t i = 0; i < s.dx.size(); ++i)
-    if (s.dx[i] < width) h = std::max(h, s.dy[i] + s.dr[i]);
+  for (size_t i = 0; i < s.disk_x.size(); ++i)
+    if (s.disk_x[i] < width) h = std::max(h, s.disk_y[i] + s.disk_r[i]);
   return h;
 }
 
@@ -54,14 +54,14 @@ Fabric fabric(const HostState& s, const std::vector<char>& mask, int bins) {
   Fabric f;
   f.histogram.assign(bins, 0.0);
   double sxx = 0, sxy = 0, syy = 0;
-  for (size_t k = 0; k < s.ang.size(); ++k) {
+  for (size_t k = 0; k < s.body_angle.size(); ++k) {
     if (!mask.empty() && !mask[k]) continue;
-    double c = std::cos(s.ang[k]), sn = std::sin(s.ang[k]);
+    double c = std::cos(s.body_angle[k]), sn = std::sin(s.body_angle[k]);
     sxx += c * c;
     sxy += c * sn;
     syy += sn * sn;
     // Orientation of a line is defined modulo 180 degrees: fold into [-90, 90).
-    double deg = std::remainder(s.ang[k] * 180.0 / M_PI, 180.0);
+    double deg = std::remainder(s.body_angle[k] * 180.0 / M_PI, 180.0);
     if (deg >= 90) deg -= 180;
     int b = std::clamp(int((deg + 90.0) / 180.0 * bins), 0, bins - 1);
     f.histogram[b] += 1;
@@ -81,10 +81,10 @@ Fabric fabric(const HostState& s, const std::vector<char>& mask, int bins) {
 
 std::vector<double> profile(const HostState& s, double x1, int bins) {
   std::vector<double> h(bins, 0.0);
-  for (size_t i = 0; i < s.dx.size(); ++i) {
-    if (s.dx[i] < 0 || s.dx[i] >= x1) continue;
-    int b = std::min(bins - 1, int(s.dx[i] / x1 * bins));
-    h[b] = std::max(h[b], s.dy[i] + s.dr[i]);
+  for (size_t i = 0; i < s.disk_x.size(); ++i) {
+    if (s.disk_x[i] < 0 || s.disk_x[i] >= x1) continue;
+    int b = std::min(bins - 1, int(s.disk_x[i] / x1 * bins));
+    h[b] = std::max(h[b], s.disk_y[i] + s.disk_r[i]);
   }
   return h;
 }
@@ -98,11 +98,11 @@ void record_column_series(ColumnRun& run) {
     const Simulation& sim = run.sim;
     const bool collapse = sim.stage == kCollapse;
     auto s = host_state(sim.engine);
-    std::vector<char> mask(s.bx.size(), 0);
+    std::vector<char> mask(s.body_x.size(), 0);
     int moving = 0;
-    if (collapse && run.x_release.size() == s.bx.size())
-      for (size_t k = 0; k < s.bx.size(); ++k)
-        moving += mask[k] = std::hypot(s.bx[k] - run.x_release[k], s.by[k] - run.y_release[k]) > run.col.d;
+    if (collapse && run.x_release.size() == s.body_x.size())
+      for (size_t k = 0; k < s.body_x.size(); ++k)
+        moving += mask[k] = std::hypot(s.body_x[k] - run.x_release[k], s.body_y[k] - run.y_release[k]) > run.col.d;
     auto f = fabric(s, collapse ? mask : std::vector<char>(), 4);
     const double w = run.col.mean_length;
     std::vector<double> row{front_position(s, w), wall_height(s, w), f.theta_star, f.anisotropy, double(moving)};
@@ -153,9 +153,9 @@ Runout summarise_collapse(const ColumnRun& run) {
   double Lf = front_position(fin, col.mean_length), Hf = wall_height(fin, col.mean_length);
   const auto [t_r, U_fr] = front_times(sim.out.series(), t_release, col.L0, Lf, d);
   auto en = energies(sim.engine);
-  std::vector<char> mask(fin.bx.size(), 0);
-  for (size_t k = 0; k < fin.bx.size() && k < run.x_release.size(); ++k)
-    mask[k] = std::hypot(fin.bx[k] - run.x_release[k], fin.by[k] - run.y_release[k]) > d;
+  std::vector<char> mask(fin.body_x.size(), 0);
+  for (size_t k = 0; k < fin.body_x.size() && k < run.x_release.size(); ++k)
+    mask[k] = std::hypot(fin.body_x[k] - run.x_release[k], fin.body_y[k] - run.y_release[k]) > d;
   const int bins = deck.integer("column/fabric_bins");
   auto fab = fabric(fin, mask, bins);
   const int pbins = deck.integer("column/profile_bins");
@@ -170,7 +170,7 @@ Runout summarise_collapse(const ColumnRun& run) {
   sm.set("column.tau", tau);
   sm.set("column.mean_grain_length", col.mean_length);
   sm.set("sample.porosity", sim.stage_marks[kPorosity]);
-  sm.set("sample.grains", double(fin.bx.size() + sim.removed));
+  sm.set("sample.grains", double(fin.body_x.size() + sim.removed));
   sm.set("collapse.t_release", t_release);
   sm.set("collapse.Lf", Lf);
   sm.set("collapse.runout", (Lf - col.L0) / col.L0);

@@ -176,7 +176,7 @@ void enter_deposit(ColumnRun& run, bool resumed) {
     park(run, bodies);
     const HostState s = host_state(run.sim.engine);
     double top = 0;
-    for (size_t i = 0; i < s.dy.size(); ++i) top = std::max(top, s.dy[i] + s.dr[i]);
+    for (size_t i = 0; i < s.disk_y.size(); ++i) top = std::max(top, s.disk_y[i] + s.disk_r[i]);
     auto disks = lattice_rows(run.sim.deck, col, begin, end, top);
     bodies.insert(bodies.end(), disks.begin(), disks.end());
     rebuild(run, bodies);
@@ -238,7 +238,7 @@ void release(ColumnRun& run) {
   double H0 = 0;
   for (double h : top) H0 += h / top.size();
   double solid = 0;
-  for (double r : s0.dr) solid += M_PI * r * r;
+  for (double r : s0.disk_r) solid += M_PI * r * r;
   sim.stage_marks[kH0] = H0;
   sim.stage_marks[kPorosity] = 1.0 - solid / (col.L0 * H0);
   if (sim.out.writer()) {
@@ -251,7 +251,7 @@ void release(ColumnRun& run) {
   // The grains' order <cos 2 theta> (0 isotropic, 1 all horizontal), and what making the
   // sample cost in this invocation (0 when it came from the cache).
   double order = 0;
-  for (double t : s0.ang) order += std::cos(2 * t) / double(std::max<size_t>(1, s0.ang.size()));
+  for (double t : s0.body_angle) order += std::cos(2 * t) / double(std::max<size_t>(1, s0.body_angle.size()));
   sim.out.summary().set("sample.order", order);
   sim.out.summary().set("sample.stepping_seconds", sim.stepping_seconds);
   sim.engine.settings = run.collapse_settings;
@@ -283,11 +283,11 @@ void release(ColumnRun& run) {
     sim.engine.scale_warm_start(sim.ep_scale);
   }
   sim.energy_reference();
-  sim.out.log("release at t = " + std::to_string(sim.time) + " s: " + std::to_string(s0.bx.size()) + " grains, H0 = " +
+  sim.out.log("release at t = " + std::to_string(sim.time) + " s: " + std::to_string(s0.body_x.size()) + " grains, H0 = " +
               std::to_string(H0) + " m, porosity " + std::to_string(sim.stage_marks[kPorosity]));
   sim.start();
-  run.x_release = s0.bx;
-  run.y_release = s0.by;
+  run.x_release = s0.body_x;
+  run.y_release = s0.body_y;
 }
 
 // A checkpoint of the collapse was written after the release (the release itself writes
