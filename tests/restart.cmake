@@ -21,6 +21,8 @@ list(APPEND hashes nscd.total_iterations nscd.mean_iterations nscd.max_iteration
      nscd.max_contacts nscd.splits nscd.unconverged_steps nscd.cycles nscd.projected_contacts
      nscd.worst_unconverged_error nscd.max_overlap removal.grains removal.mass removal.energy
      nscd.slept nscd.woke nscd.sleep_resolves nscd.most_asleep
+     # The energy balance and the overlap report (sim/records.hpp) travel in it too.
+     energy.E0 energy.Ep0 energy.M0 energy.Ed_min energy.Ed_final overlap.max
      # A resumed run builds what the uninterrupted one did (no second engine, mesh or solver).
      model.grain_engines model.meshes model.fluid_solvers model.couplers)
 if(FLUID)

@@ -46,14 +46,14 @@ std::string plot_script() {
 void summarise_overlap(Simulation& sim) {
   auto& s = sim.out.summary();
   const double d = sim.engine.disks.n > 0 ? 2 * sim.engine.r_min : 0.0;
-  const double rel = d > 0 ? sim.overlap_since / d : 0.0, limit = sim.deck.num("run/overlap_report");
+  const double rel = d > 0 ? sim.overlap.since / d : 0.0, limit = sim.deck.num("run/overlap_report");
   const bool exceeded = limit > 0 && rel > limit;
-  s.set("overlap.max", sim.overlap_since);
+  s.set("overlap.max", sim.overlap.since);
   s.set("overlap.max_over_d", rel);
   s.set("overlap.report_over_d", limit);
   s.set("overlap.exceeded", exceeded ? 1.0 : 0.0);
   if (!exceeded) return;
-  const auto& at = sim.overlap_at;
+  const auto& at = sim.overlap.at;
   s.set("overlap.time", at.time);
   s.set("overlap.step", double(at.step));
   s.set("overlap.grain_a", double(at.a));
@@ -62,7 +62,7 @@ void summarise_overlap(Simulation& sim) {
   std::ostringstream os;
   os.precision(4);
   os << "warning: interpenetration above run/overlap_report: the largest overlap measured from the positions is "
-     << sim.overlap_since << " m = " << rel << " d (report above " << limit << " d), at t = " << at.time << " s (step "
+     << sim.overlap.since << " m = " << rel << " d (report above " << limit << " d), at t = " << at.time << " s (step "
      << at.step << "), between " << (at.a < 0 ? std::string("a wall") : "grain " + std::to_string(at.a))
      << " and grain " << at.b << " at (" << at.x << ", " << at.y << ") m";
   sim.out.log(os.str());
@@ -71,25 +71,25 @@ void summarise_overlap(Simulation& sim) {
 // The energy balance from the reference on; E_d below -1e-6 E_p(0) (energy injected by the
 // scheme) is reported with its time, in summary.json and in the log.
 void summarise_energy(Simulation& sim) {
-  if (!sim.has_e0) return;
+  if (!sim.energy.has_e0) return;
   auto& s = sim.out.summary();
-  const double rel = sim.ep0 != 0 ? sim.ed_min / std::fabs(sim.ep0) : 0.0;
-  s.set("energy.E0", sim.e0);
-  s.set("energy.Ep0", sim.ep0);
-  s.set("energy.Ed_final", sim.ed_last);
-  s.set("energy.Ed_min", sim.ed_min);
+  const double rel = sim.energy.ep0 != 0 ? sim.energy.ed_min / std::fabs(sim.energy.ep0) : 0.0;
+  s.set("energy.E0", sim.energy.e0);
+  s.set("energy.Ep0", sim.energy.ep0);
+  s.set("energy.Ed_final", sim.energy.ed_last);
+  s.set("energy.Ed_min", sim.energy.ed_min);
   s.set("energy.Ed_min_over_Ep0", rel);
-  s.set("energy.M0", sim.m0);
+  s.set("energy.M0", sim.energy.m0);
   // Mass kept or removed, against the mass at the reference (0 when nothing is lost).
-  s.set("removal.mass_balance", sim.m0 > 0 ? (energies(sim.engine).mass + sim.removed_mass) / sim.m0 - 1 : 0.0);
+  s.set("removal.mass_balance", sim.energy.m0 > 0 ? (energies(sim.engine).mass + sim.removed_mass) / sim.energy.m0 - 1 : 0.0);
   const bool injected = rel < -1e-6;
   s.set("energy.injected", injected ? 1.0 : 0.0);
   if (!injected) return;
-  s.set("energy.Ed_min_time", sim.ed_min_time);
+  s.set("energy.Ed_min_time", sim.energy.ed_min_time);
   std::ostringstream os;
   os.precision(4);
-  os << "warning: energy injected: the dissipated energy E_d fell to " << sim.ed_min << " J/m = " << rel
-     << " E_p(0) at t = " << sim.ed_min_time << " s (below -1e-6 E_p(0))";
+  os << "warning: energy injected: the dissipated energy E_d fell to " << sim.energy.ed_min << " J/m = " << rel
+     << " E_p(0) at t = " << sim.energy.ed_min_time << " s (below -1e-6 E_p(0))";
   sim.out.log(os.str());
 }
 

@@ -74,13 +74,9 @@ struct CheckpointIO {
     f.attr("wall_total", s.wall_total());
     f.write("xdmf", s.xdmf_.data(), {s.xdmf_.size()});  // a dataset: it outgrows an attribute's 64 KiB
     s.for_each_total([&](const char* name, const char*, auto& v, bool) { f.attr(name, double(v)); });
-    // The overlap's place and the energy balance (older checkpoints have none).
-    const auto& at = s.overlap_at;
-    for (auto [name, v] : {std::pair<const char*, double>{"overlap_since", s.overlap_since}, {"overlap_depth", at.depth}, {"overlap_time", at.time},
-                           {"overlap_x", at.x}, {"overlap_y", at.y}, {"overlap_step", double(at.step)},
-                           {"overlap_a", double(at.a)}, {"overlap_b", double(at.b)}, {"has_e0", double(s.has_e0)},
-                           {"e0", s.e0}, {"ep0", s.ep0}, {"m0", s.m0}, {"ed_min", s.ed_min}, {"ed_min_time", s.ed_min_time}})
-      f.attr(name, v);
+    auto save = [&](const char* name, auto& v) { f.attr(name, double(v)); };
+    s.overlap.fields(save);
+    s.energy.fields(save);
     f.write("stage_marks", s.stage_marks.data(), {s.stage_marks.size()});
     save_engine_state(f, e);
     const auto& ser = s.out.series();
@@ -103,23 +99,17 @@ struct CheckpointIO {
     s.for_each_total([&](const char* name, const char*, auto& v, bool optional) {
       if (!optional || f.has_attr(name)) v = static_cast<std::decay_t<decltype(v)>>(f.attr_num(name));
     });
-    auto opt = [&](const char* name, double def) { return f.has_attr(name) ? f.attr_num(name) : def; };
-    auto& at = s.overlap_at;
-    s.overlap_since = opt("overlap_since", s.max_overlap);
-    at.depth = opt("overlap_depth", 0);
-    at.time = opt("overlap_time", 0);
-    at.x = opt("overlap_x", 0);
-    at.y = opt("overlap_y", 0);
-    at.step = long(opt("overlap_step", 0));
-    at.a = int(opt("overlap_a", -1));
-    at.b = int(opt("overlap_b", -1));
-    s.has_e0 = opt("has_e0", 0) != 0;
-    s.e0 = opt("e0", 0);
-    s.ep0 = opt("ep0", 0);
-    s.m0 = opt("m0", 0);
-    s.ed_min = opt("ed_min", 0);
-    s.ed_min_time = opt("ed_min_time", 0);
-    s.wall_before_ = opt("wall_total", 0);  // older checkpoints: this invocation's only
+    // Older checkpoints lack the overlap report and the energy balance: the largest overlap
+    // since the reference is then the run's, the rest as a fresh run has them.
+    s.overlap = OverlapReport{};
+    s.overlap.since = s.max_overlap;
+    s.energy = EnergyBalance{s.energy.scale};
+    auto load = [&](const char* name, auto& v) {
+      if (f.has_attr(name)) v = static_cast<std::decay_t<decltype(v)>>(f.attr_num(name));
+    };
+    s.overlap.fields(load);
+    s.energy.fields(load);
+    s.wall_before_ = f.has_attr("wall_total") ? f.attr_num("wall_total") : 0;  // older checkpoints: this invocation's only
     auto marks = f.dims("stage_marks");
     s.stage_marks.assign(marks[0], 0.0);
     if (marks[0]) f.read("stage_marks", s.stage_marks.data());

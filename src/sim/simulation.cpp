@@ -81,11 +81,11 @@ void Simulation::write_series_row() {
                         double(last.splits),
                         double(last.unconverged),
                         dissipated(e)};
-  ed_last = r.back();
-  check_energy(ed_last);  // before the row is written: the series ends at the last sound row
-  if (has_e0 && ed_last < ed_min) {
-    ed_min = ed_last;
-    ed_min_time = time;
+  energy.ed_last = r.back();
+  check_energy(energy.ed_last);  // before the row is written: the series ends at the last sound row
+  if (energy.has_e0 && energy.ed_last < energy.ed_min) {
+    energy.ed_min = energy.ed_last;
+    energy.ed_min_time = time;
   }
   if (extra_values) {
     auto x = extra_values();
@@ -102,21 +102,21 @@ void Simulation::write_series_row() {
 }
 
 double Simulation::dissipated(const Energies& e) const {
-  if (!has_e0) return 0;
-  return e0 - (ep_scale * e.ep + e.ek() + stepper_->kinetic_energy()) - removed_energy;
+  if (!energy.has_e0) return 0;
+  return energy.e0 - (energy.scale * e.ep + e.ek() + stepper_->kinetic_energy()) - removed_energy;
 }
 
 void Simulation::energy_reference() {
   auto e = energies(engine);
-  ep0 = ep_scale * e.ep;
-  e0 = ep0 + e.ek() + stepper_->kinetic_energy();
-  m0 = e.mass;
-  has_e0 = true;
-  ed_min = 0;
+  energy.ep0 = energy.scale * e.ep;
+  energy.e0 = energy.ep0 + e.ek() + stepper_->kinetic_energy();
+  energy.m0 = e.mass;
+  energy.has_e0 = true;
+  energy.ed_min = 0;
   removed = 0;
   removed_mass = removed_energy = 0;
-  overlap_since = 0;
-  overlap_at = OverlapAt();
+  overlap.since = 0;
+  overlap.at = OverlapAt();
 }
 
 // The largest value of score(k) over [0, n).
@@ -139,7 +139,7 @@ static int first_at(int n, double top, Score score) {
   return at;
 }
 
-Simulation::OverlapAt Simulation::deepest_contact() const {
+OverlapAt Simulation::deepest_contact() const {
   OverlapAt at;
   auto gap = engine.contacts.gap;
   auto depth = KOKKOS_LAMBDA(int k) { return -gap(k); };
@@ -222,13 +222,13 @@ std::string Simulation::describe_grain(int b) const {
 // grains and the fluid hold more than the released column's potential energy above what
 // they held at the release. Checked at the series rows, where E_d is computed anyway.
 void Simulation::check_energy(double ed) {
-  if (!has_e0 || !(max_energy_gain_ > 0) || !(ep0 > 0) || !(ed < -max_energy_gain_ * ep0)) return;
+  if (!energy.has_e0 || !(max_energy_gain_ > 0) || !(energy.ep0 > 0) || !(ed < -max_energy_gain_ * energy.ep0)) return;
   auto v = engine.bodies.v;
   auto speed = KOKKOS_LAMBDA(int k) { return Kokkos::Experimental::sqrt(v(k, 0) * v(k, 0) + v(k, 1) * v(k, 1)); };
   const int grain = first_at(engine.bodies.n, largest(engine.bodies.n, speed), speed);
   std::ostringstream os;
   os.precision(6);
-  os << "energy injected, E_d = " << ed / ep0 << " E_p(0) below -run/max_energy_gain = " << -max_energy_gain_
+  os << "energy injected, E_d = " << ed / energy.ep0 << " E_p(0) below -run/max_energy_gain = " << -max_energy_gain_
      << " E_p(0); fastest " << (grain < engine.bodies.n ? describe_grain(grain) : std::string("grain: none"));
   throw blow_up(os.str(), "a smaller nscd/dt or fluid/dt");
 }
@@ -279,9 +279,9 @@ void Simulation::grain_step() {
   worst_error = std::max(worst_error, last.worst_error);
   most_held = std::max(most_held, long(last.most_held));
   max_overlap = std::max(max_overlap, last.max_overlap);
-  if (last.max_overlap > overlap_since) {  // a new deepest overlap: where (a few times per run)
-    overlap_since = last.max_overlap;
-    overlap_at = deepest_contact();
+  if (last.max_overlap > overlap.since) {  // a new deepest overlap: where (a few times per run)
+    overlap.since = last.max_overlap;
+    overlap.at = deepest_contact();
   }
   max_penetration = std::max(max_penetration, last.nscd.penetration);
   max_contacts = std::max(max_contacts, last.nscd.contacts);

@@ -9,6 +9,7 @@
 
 #include "core/deck.hpp"
 #include "sim/diagnostics.hpp"
+#include "sim/records.hpp"
 #include "grains/engine.hpp"
 #include "io/output.hpp"
 #include "sim/stepper.hpp"
@@ -85,25 +86,12 @@ class Simulation {
   double worst_error = 0;      // their largest error (m)
   long most_held = 0;          // the most bodies whose change held one of them above tol
   double max_overlap = 0;      // largest overlap measured from positions (m)
-  // The largest since energy_reference() (the release of a column: the preparation's
-  // artificial disks are not the grains) and where it was: the deepest contact of the
-  // sub-step that set it (body a -1: a wall).
-  double overlap_since = 0;
-  struct OverlapAt {
-    double depth = 0, time = 0, x = 0, y = 0;
-    long step = 0;
-    int a = -1, b = -1;
-  } overlap_at;
+  OverlapReport overlap;       // the largest since energy_reference(), and where
 
-  // Energy balance (and the overlap report) from energy_reference() on: E_d = E_0 - (ep_scale E_p + E_k +
-  // the stepper's kinetic energy (the fluid's)) - removed_energy, the energy dissipated; its
-  // lowest value at the series rows is kept (a scheme that injects energy drives it below 0).
+  // The energy balance (and the overlap report) from here on (a column's release).
   void energy_reference();
-  double dissipated(const Energies& e) const;  // from energies(engine)
-  double ep_scale = 1;                   // g*/g: buoyancy folded into E_p (immersed)
-  bool has_e0 = false;
-  double e0 = 0, ep0 = 0, m0 = 0, ed_min = 0, ed_last = 0;  // ed_last: at the last series row
-  double ed_min_time = 0;
+  double dissipated(const Energies& e) const;  // E_d, from energies(engine)
+  EnergyBalance energy;
   long removed = 0;                      // grains removed from the domain, their mass
   double removed_mass = 0, removed_energy = 0;  // and their E_p + E_k when removed
   // The run totals listed once, for the checkpoint and summary.json: f(checkpoint attribute,

@@ -35,7 +35,7 @@ void remove_fallen(Simulation& sim, double y_out, std::vector<double>& x_ref, st
     }
     const double ep = -m(k) * (e.settings.gx * hq(k, 0) + e.settings.gy * hq(k, 1));
     const double ek = 0.5 * m(k) * (hv(k, 0) * hv(k, 0) + hv(k, 1) * hv(k, 1)) + 0.5 * I(k) * hv(k, 2) * hv(k, 2);
-    sim.removed_energy += sim.ep_scale * ep + ek;
+    sim.removed_energy += sim.energy.scale * ep + ek;
     mass += m(k);
   }
   if (x_ref.size() == gone.size()) {

@@ -280,7 +280,7 @@ void release(ColumnRun& run) {
     // The sample's impulses hold its dry weight, the grains in water weigh g*/g of it.
     // Warm-started with the dry ones, the first solves stopped at their first check and
     // pushed the pile up (E_p +5e-4 J/m in 3 ms at a = 0.125, docs/coupling.md).
-    sim.engine.scale_warm_start(sim.ep_scale);
+    sim.engine.scale_warm_start(sim.energy.scale);
   }
   sim.energy_reference();
   sim.out.log("release at t = " + std::to_string(sim.time) + " s: " + std::to_string(s0.body_x.size()) + " grains, H0 = " +
@@ -481,7 +481,7 @@ void install_collapse_stepper(ColumnRun& run, long release_step) {
   // The energy balance: in water E_p feels g* (buoyancy) and the fluid's kinetic energy
   // counts (the reference itself is taken at the release, or restored).
   const double rho = sim.deck.num("physics/density");
-  sim.ep_scale = (rho - run.fluid->density()) / rho;
+  sim.energy.scale = (rho - run.fluid->density()) / rho;
 }
 
 }  // namespace talus
