@@ -86,7 +86,7 @@ void Engine::build(const std::vector<BodySpec>& specs, const std::vector<Segment
 
   contacts = Contacts();
   neighbours_.invalidate();
-  warm.n = 0;
+  last_solve.n = 0;
   held = HeldContacts();
   seeded_ = false;
   nscd_.keep_colours = false;  // other bodies: no colouring derived from the last
@@ -123,7 +123,7 @@ void Engine::set_rotation_frozen(bool frozen) {
   // The contact problem changed: no warm start across the switch. A call that changes
   // nothing (a restart inside the frozen stage freezes again) keeps it, or the restart
   // would not continue bit for bit.
-  if (changed > 0) warm.n = 0;
+  if (changed > 0) last_solve.n = 0;
 }
 
 void Engine::set_segment_active(int k, bool active) {
@@ -134,18 +134,18 @@ void Engine::set_segment_active(int k, bool active) {
 
 // Impulses of contacts that persist (same key) seed the new solve, scaled to dt. Returns
 // the number of persisting contacts.
-int Engine::warm_start(double dt) {
+int Engine::apply_warm_start(double dt) {
   auto R = contacts.impulse;
-  if (!settings.warm_start || warm.n == 0) {
+  if (!settings.warm_start || last_solve.n == 0) {
     Kokkos::deep_copy(Kokkos::subview(R, Kokkos::make_pair(0, contacts.n), Kokkos::ALL), 0.0);
     return 0;
   }
-  auto key = contacts.key, ok = warm.key;
-  auto oR = warm.impulse;
-  const int on = warm.n, n = contacts.n;
-  const double scale = dt / warm.dt;
+  auto key = contacts.key, ok = last_solve.key;
+  auto oR = last_solve.impulse;
+  const int on = last_solve.n, n = contacts.n;
+  const double scale = dt / last_solve.dt;
   int hits = 0;
-  Kokkos::parallel_reduce("Engine::warm_start", range_t(0, n), KOKKOS_LAMBDA(int k, int& nhit) {
+  Kokkos::parallel_reduce("Engine::apply_warm_start", range_t(0, n), KOKKOS_LAMBDA(int k, int& nhit) {
     const int old = find_previous(ok, on, key(k), k, n);
     const bool hit = old >= 0;
     R(k, 0) = hit ? scale * oR(old, 0) : 0.0;
@@ -162,8 +162,8 @@ void Engine::scale_warm_start(double f) {
     hf(k, 0) *= f;
     hf(k, 1) *= f;
   });
-  auto R = warm.impulse;
-  Kokkos::parallel_for("Engine::scale_warm_start", range_t(0, warm.n), KOKKOS_LAMBDA(int k) {
+  auto R = last_solve.impulse;
+  Kokkos::parallel_for("Engine::scale_warm_start", range_t(0, last_solve.n), KOKKOS_LAMBDA(int k) {
     R(k, 0) *= f;
     R(k, 1) *= f;
   });
@@ -224,11 +224,11 @@ void Engine::substep(double dt, int level, StepStats& st) {
   st.max_overlap = std::max(st.max_overlap, measured_overlap());
   // The same contact keys as the last solve (sorted rows): the incidence lists and the
   // colours depend on nothing else, so the solver keeps them.
-  const int persisting = warm_start(dt);
+  const int persisting = apply_warm_start(dt);
   const bool sleeping = settings.sleep_speed > 0;
   const bool woken = sleeping && sleep_warm_start(dt);
-  nscd_.same_topology = !seeded_ && !woken && persisting == contacts.n && warm.n == contacts.n;
-  nscd_.keep_colours = !seeded_ && !woken && warm.n > 0;  // no warm start across a rebuild: colour afresh too
+  nscd_.same_topology = !seeded_ && !woken && persisting == contacts.n && last_solve.n == contacts.n;
+  nscd_.keep_colours = !seeded_ && !woken && last_solve.n > 0;  // no warm start across a rebuild: colour afresh too
   seeded_ = false;
   const bool may_split = level < settings.max_splits;
   if (may_split || sleeping) {
@@ -291,16 +291,16 @@ void Engine::substep(double dt, int level, StepStats& st) {
   timers.integrate += clock.seconds();
   if (sleeping) hold_static_contacts();
   // Keep this step's impulses for the next warm start.
-  if (int(warm.key.extent(0)) < contacts.n) {
-    warm.key = key_v("Engine::old_key", contacts.capacity);
-    warm.impulse = vec2_v("Engine::old_impulse", contacts.capacity);
+  if (int(last_solve.key.extent(0)) < contacts.n) {
+    last_solve.key = key_v("Engine::old_key", contacts.capacity);
+    last_solve.impulse = vec2_v("Engine::old_impulse", contacts.capacity);
   }
   auto range = Kokkos::make_pair(0, contacts.n);
-  Kokkos::deep_copy(Kokkos::subview(warm.key, range), Kokkos::subview(contacts.key, range));
-  Kokkos::deep_copy(Kokkos::subview(warm.impulse, range, Kokkos::ALL),
+  Kokkos::deep_copy(Kokkos::subview(last_solve.key, range), Kokkos::subview(contacts.key, range));
+  Kokkos::deep_copy(Kokkos::subview(last_solve.impulse, range, Kokkos::ALL),
                     Kokkos::subview(contacts.impulse, range, Kokkos::ALL));
-  warm.n = contacts.n;
-  warm.dt = dt;
+  last_solve.n = contacts.n;
+  last_solve.dt = dt;
 }
 
 StepStats Engine::step(double dt) {

@@ -134,13 +134,14 @@ class Engine {
     long fused_launches = 0, fused_stalls = 0;  // nscd/fused_sweep: launches, and stalled ones
   } timers;
 
-  // Impulses of the last solve, by contact key (part of the checkpoint).
-  struct WarmStart {
+  // The impulses of the last solve, by contact key, for dt: what the next solve is warm
+  // started from (part of the checkpoint).
+  struct LastSolve {
     key_v key;
     vec2_v impulse;
     int n = 0;
     double dt = 0;
-  } warm;
+  } last_solve;
   HeldContacts held;  // contacts between two sleeping (or fixed) bodies, out of the solve (part of the checkpoint)
 
   // The step's parts: public only because nvcc requires a public enclosing function for an
@@ -148,7 +149,7 @@ class Engine {
   void substep(double dt, int level, StepStats& st);
   void detect();
   double measured_overlap() const;
-  int warm_start(double dt);
+  int apply_warm_start(double dt);  // the last solve's impulses of persisting contacts, scaled to dt
   // Sleeping bodies (src/grains/engine_sleep.cpp, kernels/grains/sleep.hpp).
   bool sleep_warm_start(double dt);  // the held contacts' forces in; whether a body woke since the last solve
   int wake_pushed(double dt);        // after a solve: the sleepers woken (the sub-step is then solved again)

@@ -53,13 +53,13 @@ void Engine::remove_bodies(const std::vector<char>& gone) {
 
 std::vector<Engine::CarriedImpulse> Engine::carried_impulses() const {
   std::vector<CarriedImpulse> out;
-  if (warm.n == 0 || warm.dt <= 0) return out;
+  if (last_solve.n == 0 || last_solve.dt <= 0) return out;
   const auto hb = host_copy(bodies);
   const auto hd = host_copy(disks);
-  auto key = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), warm.key);
-  auto R = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), warm.impulse);
+  auto key = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), last_solve.key);
+  auto R = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), last_solve.impulse);
   const long long stride = disks.n + segments.n;
-  for (int k = 0; k < warm.n; ++k) {
+  for (int k = 0; k < last_solve.n; ++k) {
     const int i = int(key(k) / stride), col = int(key(k) % stride);
     CarriedImpulse c;
     c.body_a = hd.body(i);
@@ -73,8 +73,8 @@ std::vector<Engine::CarriedImpulse> Engine::carried_impulses() const {
       c.disk_b = col - disks.n;
       c.y = hd.x(i, 1);
     }
-    c.fn = R(k, 0) / warm.dt;
-    c.ft = R(k, 1) / warm.dt;
+    c.fn = R(k, 0) / last_solve.dt;
+    c.ft = R(k, 1) / last_solve.dt;
     out.push_back(c);
   }
   return out;
@@ -104,21 +104,21 @@ void Engine::seed_warm_start(const std::vector<CarriedImpulse>& carried, double 
   std::sort(order.begin(), order.end());
   order.erase(std::unique(order.begin(), order.end(), [](auto& a, auto& b) { return a.first == b.first; }), order.end());
   const int n = int(order.size());
-  if (int(warm.key.extent(0)) < n) {
-    warm.key = key_v("Engine::old_key", n);
-    warm.impulse = vec2_v("Engine::old_impulse", n);
+  if (int(last_solve.key.extent(0)) < n) {
+    last_solve.key = key_v("Engine::old_key", n);
+    last_solve.impulse = vec2_v("Engine::old_impulse", n);
   }
-  auto key = Kokkos::create_mirror_view(warm.key);
-  auto R = Kokkos::create_mirror_view(warm.impulse);
+  auto key = Kokkos::create_mirror_view(last_solve.key);
+  auto R = Kokkos::create_mirror_view(last_solve.impulse);
   for (int k = 0; k < n; ++k) {
     key(k) = order[k].first;
     R(k, 0) = carried[order[k].second].fn * dt;
     R(k, 1) = carried[order[k].second].ft * dt;
   }
-  Kokkos::deep_copy(warm.key, key);
-  Kokkos::deep_copy(warm.impulse, R);
-  warm.n = n;
-  warm.dt = dt;
+  Kokkos::deep_copy(last_solve.key, key);
+  Kokkos::deep_copy(last_solve.impulse, R);
+  last_solve.n = n;
+  last_solve.dt = dt;
   seeded_ = n > 0;
 }
 

@@ -14,7 +14,7 @@ int Engine::wake_all() { return bodies.n > 0 ? talus::wake_all(bodies) : 0; }
 
 bool Engine::sleep_warm_start(double dt) {
   const bool woken = bodies.n > 0 && take_woken(bodies);
-  talus::sleep_warm_start(contacts, warm.key, settings.warm_start ? warm.n : 0, held, dt, sleep_prev_);
+  talus::sleep_warm_start(contacts, last_solve.key, settings.warm_start ? last_solve.n : 0, held, dt, sleep_prev_);
   return woken;
 }
 
@@ -25,7 +25,7 @@ int Engine::wake_pushed(double dt) {
 }
 
 void Engine::hold_static_contacts() {
-  hold_static(bodies, disks, segments.n, warm.key, warm.impulse, warm.n, warm.dt, held);
+  hold_static(bodies, disks, segments.n, last_solve.key, last_solve.impulse, last_solve.n, last_solve.dt, held);
 }
 
 void Engine::sleep_at_step_end(StepStats& st) {

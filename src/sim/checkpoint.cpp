@@ -16,12 +16,12 @@
 namespace talus {
 
 void save_engine_state(h5::File& f, const Engine& e) {
-  f.attr("warm_n", double(e.warm.n));
-  f.attr("warm_dt", e.warm.dt);
+  f.attr("warm_n", double(e.last_solve.n));
+  f.attr("warm_dt", e.last_solve.dt);
   f.attr("r_min", e.r_min);
   h5::write_state(f, e.bodies, e.disks, e.segments);
-  f.write_view("warm_key", e.warm.key, e.warm.n);
-  f.write_view("warm_impulse", e.warm.impulse, e.warm.n);
+  f.write_view("warm_key", e.last_solve.key, e.last_solve.n);
+  f.write_view("warm_impulse", e.last_solve.impulse, e.last_solve.n);
   if (e.held.n > 0) {  // sleeping bodies' contacts (nscd/sleep_speed)
     f.attr("held_n", double(e.held.n));
     f.write_view("held_key", e.held.key, e.held.n);
@@ -37,10 +37,10 @@ void save_engine_state(h5::File& f, const Engine& e) {
 void load_engine_state(h5::File& f, Engine& e) {
   e.r_min = f.attr_num("r_min");
   h5::read_state(f, e.bodies, e.disks, e.segments);
-  e.warm.n = int(f.attr_num("warm_n"));
-  e.warm.dt = f.attr_num("warm_dt");
-  e.warm.key = f.read_view<key_v>("warm_key", "Engine::old_key");
-  e.warm.impulse = f.read_view<vec2_v>("warm_impulse", "Engine::old_impulse");
+  e.last_solve.n = int(f.attr_num("warm_n"));
+  e.last_solve.dt = f.attr_num("warm_dt");
+  e.last_solve.key = f.read_view<key_v>("warm_key", "Engine::old_key");
+  e.last_solve.impulse = f.read_view<vec2_v>("warm_impulse", "Engine::old_impulse");
   e.held = HeldContacts();
   if (f.exists("held_key")) {
     e.held.n = int(f.attr_num("held_n"));

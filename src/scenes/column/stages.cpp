@@ -406,7 +406,7 @@ void next_layer(ColumnRun& run) {
   run.settled_contacts.clear();
   rebuild(run, bodies);
   seed_layer_contacts(run, contacts, true);
-  sim.out.log("settle_free (the whole column): none held fixed; " + std::to_string(sim.engine.warm.n) +
+  sim.out.log("settle_free (the whole column): none held fixed; " + std::to_string(sim.engine.last_solve.n) +
               " contacts start from their last forces times the growth of the mass above them");
 }
 
