@@ -160,6 +160,12 @@ add_test(NAME collapse_laws_reduced
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/regression/collapse_laws.py $<TARGET_FILE:talus>
                  ${CMAKE_SOURCE_DIR}/inputs/study/paper.yaml ${CMAKE_CURRENT_BINARY_DIR}/out/collapse_laws_reduced)
 set_tests_properties(collapse_laws_reduced PROPERTIES LABELS "physics;regression" ENVIRONMENT "${TALUS_TEST_ENV}" TIMEOUT 1200)
+# The tall-column exponent against Lube et al. 2005's 2D a^(2/3) branch, over the reduced
+# study's dry a = 4, 8, 16 (three seeds each): about 2 h of a core, so label slow.
+add_test(NAME collapse_laws_tall
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/regression/collapse_laws.py $<TARGET_FILE:talus>
+                 ${CMAKE_SOURCE_DIR}/inputs/study/paper.yaml ${CMAKE_CURRENT_BINARY_DIR}/out/collapse_laws_tall tall)
+set_tests_properties(collapse_laws_tall PROPERTIES LABELS "physics;slow" ENVIRONMENT "${TALUS_TEST_ENV}" TIMEOUT 14400)
 
 # Regression against seed-spread references (tests/regression/*.json: mean +- 3 sd over seeds
 # 1-8, made only by tests/regression/make_reference.py, reviewed in the diff). The tiny column

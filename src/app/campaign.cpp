@@ -150,13 +150,17 @@ void print_list(const Campaign& c, const std::vector<std::vector<int>>& jobs, co
 
 // A run folder made by another deck (the deck file or the overrides edited since; keys added
 // to talus since count at their defaults, or at the value that was the behaviour before
-// them): what it holds is not this run's, so it is neither skipped nor resumed.
+// them): what it holds is not this run's, so it is neither skipped nor resumed. The sample
+// cache's folder follows --out and names no physics (the sample's file is named by its
+// key), so a campaign moved, or gathered from other machines, keeps its runs.
 bool deck_changed(const CampaignRun& r, const std::string& dir) {
   std::ifstream f(dir + "/deck.yaml");
   if (!f) return false;
   std::stringstream held;
   held << f.rdbuf();
-  return !deck_changes(held.str(), load_deck(r.deck, r.sets), [](const std::string&) { return false; }).empty();
+  return !deck_changes(held.str(), load_deck(r.deck, r.sets), [](const std::string& k) {
+            return k == "column/sample_dir";
+          }).empty();
 }
 
 void estimate(CampaignRun& r) {

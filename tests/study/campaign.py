@@ -13,7 +13,8 @@
                                        with a checkpoint), the same command again: done
                                        runs skipped, the checkpointed one resumed, the
                                        same hashes and table as uninterrupted
-  campaign.py TALUS MPIRUN OUT stale   an override edited: the runs start afresh, not resumed
+  campaign.py TALUS MPIRUN OUT stale   the study moved: the same table; an override edited:
+                                       the runs start afresh, not resumed
   campaign.py TALUS MPIRUN OUT sweep   mpirun -n 2 sweep over 4 points == sequential
 """
 import csv
@@ -204,6 +205,10 @@ def test_stale(talus, mpirun, out):
     st = os.path.join(out, "stale")
     shutil.rmtree(st, ignore_errors=True)
     shutil.copytree(ref, st)
+    # The same study moved to another folder (or gathered from other machines) is the same
+    # study, though the sample cache's path in its decks moved with it: done, not stale.
+    run([talus, "study", STUDY, "--out", st, "--kokkos-threads=1", "--table"])
+    same(table(os.path.join(ref, "runs.csv")), table(os.path.join(st, "runs.csv")), "the study moved: runs.csv")
     cmd = [talus, "study", STUDY, "--out", st, "--kokkos-threads=1", "--select", "group=random",
            "--set", "column/max_time=0.3"]
     # The table of the edited study, before it reruns: the old folders hold no result of it.
