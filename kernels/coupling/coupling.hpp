@@ -12,5 +12,5 @@
 #include "kernels/coupling/drag.hpp"
 #include "kernels/coupling/forces.hpp"
 #include "kernels/coupling/locate.hpp"
-#include "kernels/coupling/mesh.hpp"
+#include "kernels/coupling/coupling_mesh.hpp"
 #include "kernels/coupling/porosity.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 // Disk centres located in the coupling mesh (element and P1 weights), the element ->
 // disks rows, and the gather over a node's disks that every nodal sum uses.
-#include "kernels/coupling/mesh.hpp"
+#include "kernels/coupling/coupling_mesh.hpp"
 
 namespace talus {
 

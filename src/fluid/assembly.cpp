@@ -1,5 +1,5 @@
 // Host side of the element assembly: colouring, the colour-by-colour launches of the
-// kernels of kernels/fluid/assembly.hpp, Dirichlet rows and the FE assembly bracket.
+// kernels of kernels/fluid/element.hpp, Dirichlet rows and the FE assembly bracket.
 #include "fluid/assembly.hpp"
 
 #include <algorithm>

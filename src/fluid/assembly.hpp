@@ -1,10 +1,10 @@
 #pragma once
 // Element loop of the stabilised P1-P1 VANS equations: residual and (approximate
 // Newton or Picard) Jacobian into an FECrsMatrix and FEMultiVector.
-// The kernels and the data they read are in kernels/fluid/assembly.hpp.
+// The kernels and the data they read are in kernels/fluid/element.hpp.
 #include <vector>
 
-#include "kernels/fluid/assembly.hpp"
+#include "kernels/fluid/element.hpp"
 
 namespace talus::fluid {
 

@@ -21,7 +21,7 @@
 
 #include "fluid/assembly.hpp"
 #include "fluid/fluid_config.hpp"
-#include "kernels/fluid/types.hpp"
+#include "kernels/fluid/tpetra_types.hpp"
 #include "fluid/linear_solver.hpp"
 #include "fluid/mesh.hpp"
 

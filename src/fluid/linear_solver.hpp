@@ -9,7 +9,7 @@
 
 #include "fluid/direct_solver.hpp"
 #include "fluid/fluid_config.hpp"
-#include "kernels/fluid/types.hpp"
+#include "kernels/fluid/tpetra_types.hpp"
 
 namespace talus {
 struct Deck;

@@ -18,7 +18,7 @@
 #include <Kokkos_Core.hpp>
 
 #include "kernels/fluid/p1.hpp"
-#include "kernels/fluid/types.hpp"
+#include "kernels/fluid/tpetra_types.hpp"
 
 namespace talus::fluid {
 
