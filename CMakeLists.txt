@@ -54,6 +54,15 @@ endif()
 # (symlinks in layers/<module>) that holds only its own layer and those below it, and the
 # kernels/ of those layers: an #include that runs back up does not compile.
 set(TALUS_MODULES core grains io fluid sim coupling scenes app)
+# Every entry of src/ is a module of the list: a folder or file outside it would not be built
+# (a unit that only registers deck keys or checks would vanish without a link error).
+file(GLOB _src_entries LIST_DIRECTORIES true RELATIVE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/src/*)
+foreach(e ${_src_entries})
+  if(NOT e IN_LIST TALUS_MODULES)
+    message(FATAL_ERROR "talus: src/${e} is not a module of TALUS_MODULES (${TALUS_MODULES}): add it there, "
+                        "in its layer, and to tools/include_graph.py's MODULES")
+  endif()
+endforeach()
 set(_layers "")
 set(_below "")
 set(_kernel_layers types.hpp common)
