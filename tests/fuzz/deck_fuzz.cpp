@@ -139,7 +139,7 @@ int load(const std::string& text, const std::string& label, std::string& why) {
 }  // namespace
 
 // The scenes' and the fluid's deck checks register themselves at static initialisation
-// (talus_core is an object library, so every unit is linked); live_checks() proves it by a
+// (the module libraries are object libraries, so every unit is linked); live_checks() proves it by a
 // deck only the immersed column's check refuses.
 bool live_checks() {
   const std::string immersed =
