@@ -49,10 +49,11 @@ if(TALUS_SANITIZE)
                          -fno-sanitize-recover=undefined)
   target_link_options(talus_deps INTERFACE -fsanitize=address,undefined)
 endif()
-# src/ by module, lowest layer first (docs/architecture.md; tools/include_graph.py and its test
-# check the same order). Each module is an object library compiled against a view of the tree
-# (symlinks in layers/<module>) that holds only its own layer and those below it, and the
-# kernels/ of those layers: an #include that runs back up does not compile.
+# src/ by module, lowest layer first (docs/architecture.md; tools/include_graph.py reads this
+# list and its test checks every include against it). Each module is an object library
+# compiled against a view of the tree (symlinks in layers/<module>) that holds only its own
+# layer and those below it, and the kernels/ of those layers: an #include that runs back up
+# does not compile.
 set(TALUS_MODULES core grains io fluid sim coupling scenes app)
 # Every entry of src/ is a module of the list: a folder or file outside it would not be built
 # (a unit that only registers deck keys or checks would vanish without a link error).
@@ -60,7 +61,7 @@ file(GLOB _src_entries LIST_DIRECTORIES true RELATIVE ${CMAKE_SOURCE_DIR}/src ${
 foreach(e ${_src_entries})
   if(NOT e IN_LIST TALUS_MODULES)
     message(FATAL_ERROR "talus: src/${e} is not a module of TALUS_MODULES (${TALUS_MODULES}): add it there, "
-                        "in its layer, and to tools/include_graph.py's MODULES")
+                        "in its layer")
   endif()
 endforeach()
 set(_layers "")

@@ -4,7 +4,7 @@
 Usage: include_graph.py [SOURCE_DIR] [--dot]
 
 Every `#include "..."` in src/ and kernels/ is resolved to a file of the tree and mapped to its
-module. The modules are layered (MODULES, lowest first; docs/architecture.md): a file may
+module. The modules are layered (CMakeLists.txt's TALUS_MODULES, lowest first; docs/architecture.md): a file may
 include its own module and any module below it, never one above. kernels/<m> sits at module
 m's layer, kernels/types.hpp and kernels/common at the bottom. Prints the graph (module ->
 modules it includes, with the number of includes) and each include that runs back up; exit 1
@@ -15,9 +15,18 @@ import os
 import re
 import sys
 
-# Lowest first. The same order as CMakeLists.txt's TALUS_MODULES.
-MODULES = ["types", "common", "core", "grains", "io", "fluid", "sim", "coupling", "scenes", "app"]
-LAYER = {m: i for i, m in enumerate(MODULES)}
+MODULES, LAYER = [], {}
+
+
+def read_modules(root):
+    """The layers, lowest first: kernels/types.hpp and kernels/common below CMakeLists.txt's
+    TALUS_MODULES, the one list of the order (the build's views are made from it)."""
+    with open(os.path.join(root, "CMakeLists.txt"), encoding="utf-8") as f:
+        m = re.search(r"set\(TALUS_MODULES ([^)]*)\)", f.read())
+    if not m:
+        sys.exit("include_graph.py: no set(TALUS_MODULES ...) in " + os.path.join(root, "CMakeLists.txt"))
+    MODULES[:] = ["types", "common"] + m.group(1).split()
+    LAYER.update({mod: i for i, mod in enumerate(MODULES)})
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"')
 
 
@@ -76,6 +85,7 @@ def graph(root):
 
 def main(argv):
     root = next((a for a in argv[1:] if not a.startswith("--")), os.path.join(os.path.dirname(__file__), ".."))
+    read_modules(root)
     edges, backward, unresolved = graph(root)
     if "--dot" in argv:
         print("digraph talus {")
